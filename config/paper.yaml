@@ -22,7 +22,7 @@ simulation:
   threads: 1            # per simulation; Snakemake runs --cores of them side by side
 
 analysis:
-  response: angle       # the paper's slice angle (Table 4); cone_angle is the steadier alternative
+  response: angle       # the paper's slice angle (Table 4); averaged_angle (box: across the width; cylinder: the cone angle) the averaged alternative
   admissible_static_friction_max: 0.5   # paper §3.1: "static friction of corn is generally < 0.5"
 
 verify:

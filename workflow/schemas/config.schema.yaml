@@ -47,7 +47,7 @@ properties:
     additionalProperties: false
     required: [response, admissible_static_friction_max]
     properties:
-      response: {type: string, enum: [angle, cone_angle]}
+      response: {type: string, enum: [angle, averaged_angle, cone_angle]}
       admissible_static_friction_max: {type: number, exclusiveMinimum: 0}
   verify:
     type: object

@@ -8,7 +8,7 @@ import h5py
 sys.path.insert(0, snakemake.scriptdir)
 from provenance import Job, atomic_output, sha256_file  # noqa: E402
 
-OBSERVABLES = ["angle", "cone_angle", "heap_height", "heap_base_radius", "discharged_fraction",
+OBSERVABLES = ["angle", "averaged_angle", "cone_angle", "heap_height", "heap_base_radius", "discharged_fraction",
                "fill_height", "bulk_density"]
 COLUMNS = (["run_id", "stage", "container", "static_friction", "rolling_friction", "replicate",
             "seed", "root_group", "engine_version", "git_commit", "stiffness_scale", "time_step",

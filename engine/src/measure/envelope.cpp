@@ -103,6 +103,41 @@ Profile slice_profile(const ParticleState& s, const SliceGeometry& g) {
   return p;
 }
 
+Profile width_averaged_profile(const ParticleState& s, const SliceGeometry& g, double v0,
+                               double v1) {
+  if (!g.has_u_range)
+    throw MeasurementError("", "width_range", "a width-averaged profile needs a profile_range");
+  const int slabs = std::max(1, static_cast<int>(std::lround((v1 - v0) / g.thickness)));
+  const double t = (v1 - v0) / slabs;
+  const Vec2 dir = g.direction.normalized();
+  const Vec2 perp(-dir.y(), dir.x());
+  Profile mean;
+  int reached = 0;
+  for (int k = 0; k < slabs; ++k) {
+    SliceGeometry slab = g;
+    slab.thickness = t;
+    slab.origin = g.origin + (v0 + (k + 0.5) * t) * perp;
+    Profile p;
+    try {
+      p = slice_profile(s, slab);
+    } catch (const MeasurementError&) {
+      continue;  // an empty slab is floor everywhere: it adds zeros
+    }
+    if (reached++ == 0) {
+      mean = p;
+    } else {
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        mean.height[i] += p.height[i];
+        mean.occupied[i] = mean.occupied[i] || p.occupied[i];
+      }
+    }
+  }
+  if (reached == 0)
+    throw MeasurementError("", "width_range", "no sphere lies in any slab across the width");
+  for (auto& h : mean.height) h /= slabs;
+  return mean;
+}
+
 Profile radial_profile(const ParticleState& s, const RadialGeometry& g) {
   if (s.sphere_count() == 0) throw MeasurementError("", "", "the state holds no spheres");
   const double w = g.bin_width;

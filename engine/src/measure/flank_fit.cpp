@@ -54,10 +54,14 @@ LineFit fit_line(const Profile& p, const std::vector<std::size_t>& idx) {
   return l;
 }
 
-}  // namespace
+// Raised inside fit_in_band when the band holds fewer than min_points bins, so that fit_flank can
+// widen the band; any other failure is a MeasurementError and ends the fit.
+struct TooFewBins {
+  std::string message;
+};
 
-FlankFit fit_flank(const Profile& p, int direction, const FlankOptions& o,
-                   const std::string& name) {
+FlankFit fit_in_band(const Profile& p, int direction, const FlankOptions& o,
+                     const std::string& name, double band_low, double band_high) {
   auto fail = [&](const std::string& why) { throw MeasurementError("", name, why); };
   const long n = static_cast<long>(p.size());
   if (n == 0) fail("empty profile");
@@ -78,8 +82,9 @@ FlankFit fit_flank(const Profile& p, int direction, const FlankOptions& o,
         fmt::format("heap height {:.4f} m in the slice is below {:.4f} m (two kernel sizes): a "
                     "flat bed, not a heap",
                     H, o.min_height));
-  const double z_hi = o.band_high * H, z_lo = o.band_low * H;
+  const double z_hi = band_high * H, z_lo = band_low * H;
   f.fit_z_range = {z_lo, z_hi};
+  f.fit_band = {band_low, band_high};
 
   long top = -1, toe = -1;  // first fitted bin, one past the last
   for (long i = crest; i >= 0 && i < n; i += direction) {
@@ -94,7 +99,7 @@ FlankFit fit_flank(const Profile& p, int direction, const FlankOptions& o,
     fail(
         fmt::format("no flank: walking {} from the crest at u = {:.4f} m the surface never drops "
                     "below {:.0f} % of the heap height",
-                    direction > 0 ? "toward +u" : "toward -u", f.crest_u, 100 * o.band_high));
+                    direction > 0 ? "toward +u" : "toward -u", f.crest_u, 100 * band_high));
   if (toe < 0) toe = direction > 0 ? n : -1;
 
   const long margin = static_cast<long>(std::floor(o.edge_margin / p.bin_width + 1e-9));
@@ -103,10 +108,10 @@ FlankFit fit_flank(const Profile& p, int direction, const FlankOptions& o,
   for (long i = top; i != toe; i += direction)
     if (fittable(i)) idx.push_back(static_cast<std::size_t>(i));
   auto too_few = [&] {
-    fail(
+    throw TooFewBins{
         fmt::format("the flank between {:.0f} % and {:.0f} % of the heap height spans {} bins, "
                     "fewer than {}",
-                    100 * o.band_low, 100 * o.band_high, idx.size(), o.min_points));
+                    100 * band_low, 100 * band_high, idx.size(), o.min_points)};
   };
   if (static_cast<int>(idx.size()) < o.min_points) too_few();
   LineFit line = fit_line(p, idx);
@@ -146,6 +151,28 @@ FlankFit fit_flank(const Profile& p, int direction, const FlankOptions& o,
                     "its uncertainty: indistinguishable from a flat bed",
                     f.slope, f.slope_se));
   return f;
+}
+
+}  // namespace
+
+FlankFit fit_flank(const Profile& p, int direction, const FlankOptions& o,
+                   const std::string& name) {
+  double lo = o.band_low, hi = o.band_high;
+  for (;;) {
+    try {
+      FlankFit f = fit_in_band(p, direction, o, name, lo, hi);
+      f.band_widened = lo != o.band_low || hi != o.band_high;
+      return f;
+    } catch (const TooFewBins& e) {
+      // A band asked for beyond the limits is never narrowed, only not widened.
+      const double next_lo = std::max(std::min(lo, o.band_limit_low), lo - o.band_step);
+      const double next_hi = std::min(std::max(hi, o.band_limit_high), hi + o.band_step);
+      if (o.band_step <= 0 || (next_lo == lo && next_hi == hi))
+        throw MeasurementError("", name, e.message + " even with the band widened to its limit");
+      lo = next_lo;
+      hi = next_hi;
+    }
+  }
 }
 
 }  // namespace repose::measure

@@ -104,6 +104,14 @@ MeasureConfig parse_measure_config(const nlohmann::json& j, const std::string& s
     if (!(0 <= c.band_low && c.band_low < c.band_high && c.band_high <= 1))
       throw InputError(source, "fit_band", "must be [low, high] with 0 <= low < high <= 1");
   }
+  if (f.has("fit_band_limit")) {
+    std::tie(c.band_limit_low, c.band_limit_high) = f.pair("fit_band_limit");
+    if (!(0 <= c.band_limit_low && c.band_limit_low < c.band_limit_high &&
+          c.band_limit_high <= 1))
+      throw InputError(source, "fit_band_limit", "must be [low, high] with 0 <= low < high <= 1");
+  }
+  c.band_step = f.number("fit_band_step", c.band_step);
+  if (c.band_step < 0) throw InputError(source, "fit_band_step", "must be >= 0 (0: never widen)");
   c.smoothing = f.number("smoothing", c.smoothing, true);
   c.min_heap_kernels = f.number("min_heap_kernels", c.min_heap_kernels);
   c.min_points = static_cast<int>(f.number("min_points", c.min_points));
@@ -123,6 +131,15 @@ MeasureConfig parse_measure_config(const nlohmann::json& j, const std::string& s
         throw InputError(source, "profile_range", "must be an increasing range");
     }
     c.wall_margin = f.number("wall_margin", 0);
+    if (f.has("width_range")) {
+      c.has_width_range = true;
+      c.width_range = f.pair("width_range");
+      if (!(c.width_range.second > c.width_range.first))
+        throw InputError(source, "width_range", "must be an increasing range");
+      if (!c.has_profile_range)
+        throw InputError(source, "width_range",
+                         "needs profile_range: the averaged slabs must share their bins");
+    }
   } else {
     if (f.has("axis")) {
       auto a = f.pair("axis");
@@ -160,12 +177,15 @@ nlohmann::json MeasureConfig::to_json() const {
   j["smoothing"] = smoothing;
   j["min_heap_kernels"] = min_heap_kernels;
   j["min_points"] = min_points;
+  j["fit_band_limit"] = {band_limit_low, band_limit_high};
+  j["fit_band_step"] = band_step;
   if (method == Method::slope) {
     j["slope_direction"] = slope_sign > 0 ? "+x" : "-x";
     j["slice_y"] = slice_y;
     j["baffle_x"] = baffle_x;
     if (has_profile_range) j["profile_range"] = {profile_range.first, profile_range.second};
     j["wall_margin"] = wall_margin;
+    if (has_width_range) j["width_range"] = {width_range.first, width_range.second};
   } else {
     j["axis"] = {axis.x(), axis.y()};
     j["cone_cell_arc"] = cone_cell_arc;

@@ -23,6 +23,9 @@ FlankOptions flank_options(const MeasureConfig& c, double kernel_size) {
   o.smoothing = c.smoothing;
   o.min_height = c.min_heap_kernels * kernel_size;
   o.min_points = c.min_points;
+  o.band_step = c.band_step;
+  o.band_limit_low = c.band_limit_low;
+  o.band_limit_high = c.band_limit_high;
   return o;
 }
 
@@ -46,6 +49,15 @@ void measure_box(const ParticleState& s, const MeasureConfig& c, Measurement& m)
   m.flanks.push_back(fit_flank(profile, c.slope_sign, o, c.slope_sign > 0 ? "x+" : "x-"));
   m.observables.push_back({"angle", m.flanks[0].angle_deg, "deg"});
   m.observables.push_back({"angle_se", m.flanks[0].angle_se_deg, "deg"});
+  if (c.has_width_range) {
+    SliceGeometry across = g;
+    across.origin = Vec2(0, 0);
+    const auto averaged =
+        width_averaged_profile(s, across, c.width_range.first, c.width_range.second);
+    m.averaged = fit_flank(averaged, c.slope_sign, o, "width");
+    m.observables.push_back({"averaged_angle", m.averaged->angle_deg, "deg"});
+    m.observables.push_back({"averaged_angle_se", m.averaged->angle_se_deg, "deg"});
+  }
   m.observables.push_back({"heap_height", heap_height(s, c.floor_z), "m"});
   m.observables.push_back(
       {"discharged_fraction", discharged_fraction(s, c.baffle_x, c.slope_sign), "1"});
@@ -84,9 +96,12 @@ void measure_cylinder(const ParticleState& s, const MeasureConfig& c, Measuremen
   rg.cell_arc = c.cone_cell_arc;
   rg.floor_z = c.floor_z;
   const auto radial = radial_profile(s, rg);
-  m.cone = fit_flank(radial, +1, o, "cone");
-  m.observables.push_back({"cone_angle", m.cone->angle_deg, "deg"});
-  m.observables.push_back({"cone_angle_se", m.cone->angle_se_deg, "deg"});
+  m.averaged = fit_flank(radial, +1, o, "cone");
+  m.observables.push_back({"cone_angle", m.averaged->angle_deg, "deg"});
+  m.observables.push_back({"cone_angle_se", m.averaged->angle_se_deg, "deg"});
+  // The same value under the name both containers share, so one response serves both.
+  m.observables.push_back({"averaged_angle", m.averaged->angle_deg, "deg"});
+  m.observables.push_back({"averaged_angle_se", m.averaged->angle_se_deg, "deg"});
   m.observables.push_back({"heap_height", heap_height(s, c.floor_z), "m"});
   const double base = c.base_height.value_or(m.sphere_diameter);
   m.observables.push_back({"heap_base_radius", base_radius(radial, base, c.smoothing), "m"});
@@ -150,11 +165,13 @@ nlohmann::json to_json(const Measurement& m) {
                           {"heap_height", f.heap_height},
                           {"fit_u_range", {f.fit_u_range.first, f.fit_u_range.second}},
                           {"fit_z_range", {f.fit_z_range.first, f.fit_z_range.second}},
+                          {"fit_band", {f.fit_band.first, f.fit_band.second}},
+                          {"band_widened", f.band_widened},
                           {"profile", p}};
   };
   j["flanks"] = nlohmann::json::array();
   for (const auto& f : m.flanks) j["flanks"].push_back(fit_json(f));
-  if (m.cone) j["cone"] = fit_json(*m.cone);
+  if (m.averaged) j["averaged"] = fit_json(*m.averaged);
   j["kernel_size"] = {{"value", m.kernel_size}, {"unit", "m"}};
   j["sphere_diameter"] = {{"value", m.sphere_diameter}, {"unit", "m"}};
   return j;

@@ -106,7 +106,7 @@ TEST_CASE("repose measure: writes the observables and the fits of a synthetic co
   CHECK(f.at("fit_z_range").size() == 2);
   CHECK(f.at("profile").size() > 50);
   CHECK(f.at("profile")[0].size() == 2);
-  CHECK(j.at("cone").at("name") == "cone");
+  CHECK(j.at("averaged").at("name") == "cone");
   CHECK(j.at("config").at("method") == "cone");
   CHECK(j.at("source").at("file") == h5.string());
 }

@@ -59,8 +59,8 @@ TEST_CASE("25 degree rough cone: four slice flanks and the cone angle within 0.3
   CHECK(m.flanks[0].slope > 0);
   CHECK(m.flanks[1].slope < 0);
   CHECK(std::abs(m.at("angle").value - cone_angle) < 0.3);
-  REQUIRE(m.cone);
-  INFO("cone angle " << m.cone->angle_deg << " over " << m.cone->points << " bins");
+  REQUIRE(m.averaged);
+  INFO("cone angle " << m.averaged->angle_deg << " over " << m.averaged->points << " bins");
   CHECK(std::abs(m.at("cone_angle").value - cone_angle) < 0.3);
   // No top lies above the rounded apex, H - tan * crest_radius / 2 = 157.2 mm, and with tops
   // within 1 mm of the surface the highest is less than 1 mm below it.

@@ -42,6 +42,13 @@ struct SliceGeometry {
 };
 Profile slice_profile(const ParticleState& s, const SliceGeometry& g);
 
+// The box analogue of the azimuth-averaged profile: the band v0 <= v <= v1 across the slice
+// direction is cut into slabs of thickness ~g.thickness (at least one), the envelope is taken per
+// slab as slice_profile does and averaged bin by bin. Needs g.has_u_range, so every slab has the
+// same bins. A slab no sphere reaches counts as floor.
+Profile width_averaged_profile(const ParticleState& s, const SliceGeometry& g, double v0,
+                               double v1);
+
 // Azimuth-averaged radial profile about a vertical axis: each radial bin is cut into azimuthal
 // cells of arc length ~cell_arc (at least one), the envelope is taken per cell and averaged over
 // the cells of the bin. Cells of constant arc length keep the number of surface spheres per cell

@@ -7,6 +7,11 @@
 // e.g. a wall). All raw bins in that u-range are fitted by least squares. Selecting by u rather
 // than keeping bins whose own height lies in the band matters: selecting on the fitted variable
 // keeps high outliers at the low end and low ones at the high end and flattens the slope.
+//
+// A small or steep heap can hold fewer than min_points bins in the band. The band is then widened
+// by band_step on each side, up to [band_limit_low, band_limit_high], and the band actually used is
+// reported: a flank fitted on a wider band is still a flank, whereas refusing it would stop a whole
+// design for one short heap (seen at full scale: a 46 deg cylinder flank of 5 bins).
 #pragma once
 #include <string>
 #include <utility>
@@ -24,6 +29,9 @@ struct FlankOptions {
   // m; bins lying wholly this close to an end of the profile (a wall) are not fitted
   double edge_margin = 0;
   int min_points = 6;
+  double band_step = 0.05;        // widening per side when the band holds too few bins
+  double band_limit_low = 0.10;   // widest band the widening may reach
+  double band_limit_high = 0.90;
 };
 
 struct FlankFit {
@@ -35,7 +43,9 @@ struct FlankFit {
   int points = 0;
   double crest_u = 0, heap_height = 0;             // smoothed crest, H
   std::pair<double, double> fit_u_range{0, 0};     // centres of the first and last fitted bin
-  std::pair<double, double> fit_z_range{0, 0};     // band_low * H, band_high * H
+  std::pair<double, double> fit_z_range{0, 0};     // band low * H, band high * H
+  std::pair<double, double> fit_band{0, 0};        // the band used, as fractions of H
+  bool band_widened = false;                       // true when it is wider than asked for
   std::vector<std::pair<double, double>> profile;  // (u, height) of every bin
 };
 

@@ -23,6 +23,8 @@ struct MeasureConfig {
   double smoothing = 0.008;
   double min_heap_kernels = 2;  // a heap lower than this many kernel sizes is a flat bed
   int min_points = 6;
+  double band_limit_low = 0.10, band_limit_high = 0.90;  // fit_band_limit
+  double band_step = 0.05;                               // fit_band_step
   // slope (box)
   int slope_sign = +1;  // slope_direction "+x" (+1) or "-x" (-1)
   double slice_y = 0;
@@ -30,6 +32,9 @@ struct MeasureConfig {
   bool has_profile_range = false;
   std::pair<double, double> profile_range{0, 0};
   double wall_margin = 0;
+  // [y0, y1] across which the profile is averaged for averaged_angle (needs profile_range)
+  bool has_width_range = false;
+  std::pair<double, double> width_range{0, 0};
   // cone (cylinder)
   Vec2 axis{0, 0};
   double cone_cell_arc = 0.02;

@@ -1,5 +1,6 @@
 // The measurement of one simulation result: the slice angles as the paper measures them, the
-// azimuth-averaged cone angle, heap and fill observables, and what each fit used.
+// angle of an averaged surface (cylinder: over all azimuths; box: across the width), heap and fill
+// observables, and what each fit used.
 #pragma once
 #include <filesystem>
 #include <optional>
@@ -23,7 +24,9 @@ struct Observable {
 struct Measurement {
   std::vector<Observable> observables;  // in report order; "angle" first
   std::vector<FlankFit> flanks;         // box: x+ (or x-); cylinder: x-, x+, y-, y+
-  std::optional<FlankFit> cone;         // fit on the azimuth-averaged profile (cylinder)
+  // Fit on the averaged profile: cylinder "cone" (azimuth-averaged), box "width" (averaged across
+  // width_range, when given). The steadier observable, averaged_angle.
+  std::optional<FlankFit> averaged;
   double kernel_size = 0, sphere_diameter = 0;
   const Observable& at(const std::string& name) const;  // throws std::out_of_range
 };
