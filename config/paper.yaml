@@ -28,6 +28,26 @@ analysis:
 verify:
   replicates: 5
 
+loop:
+  # Closing the loop (docs/discrepancy.md). Sensitivity runs are made only when the measured data
+  # hold more observables than the two the calibration solves for (Longdan No. 5: only the two
+  # angles, so the outcome is "untestable" and no runs are spent).
+  alpha: 0.05
+  pairs: 3              # common-seed pairs per container (the first verification replicates)
+  after_replicates: 5   # runs per container of the recalibrated model
+  steps:                # finite-difference steps of the calibration parameters
+    static_friction: 0.05
+    rolling_friction: 0.01
+  candidates:           # effect and plausible step of its theta (repose prepare --effect); a
+                        # list, so that a config merged over this one replaces it whole
+    - {effect: size_std, step: 0.1}                # relative sd of the kernel size
+    - {effect: wall_static_friction, step: 0.5}    # kernel-wall mu_s x 1.5
+    - {effect: wall_rolling_friction, step: 1.0}   # kernel-wall mu_r x 2
+    - {effect: cohesion, step: 20000.0}            # J/m^3 linear cohesion (~0.3 kernel weight)
+    - {effect: rolling_model_epsd, step: 1}        # EPSD (type C) instead of constant torque
+    - {effect: aspect_scale, step: 0.2}            # kernels 20 % more elongated
+    - {effect: stiffness_scale, step: 1}           # G x 10: a numerical effect, not a cause
+
 figures:
   bottom_wall: floor   # the bottom plate, as repose prepare names it (engine/src/scenario)
   fixed_static_friction: 0.3     # the paper's Figs 14 and 17

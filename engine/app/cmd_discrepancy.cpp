@@ -1,5 +1,6 @@
 // repose discrepancy: is the verification residual beyond noise, and can a candidate effect
 // that the base model lacks explain it? (DESIGN.md §7)
+#include <cmath>
 #include <fstream>
 #include <optional>
 
@@ -23,7 +24,7 @@ using nlohmann::json;
 constexpr const char* kUsage =
     R"(usage: repose discrepancy --measured measured.csv --verification verify.csv --out discrepancy.json
                           [--sensitivity sens.csv] [--fit CONTAINER=fit.json]... [--root x1,x2]
-                          [--alpha 0.05]
+                          [--alpha 0.05] [--calibrated K]
 
 Residual (measured mean - verification mean) on every observable both files have, with its
 noise; chi^2 against noise; with --sensitivity (common-seed finite differences: rows
@@ -31,7 +32,9 @@ noise; chi^2 against noise; with --sensitivity (common-seed finite differences: 
 residual is projected away from what the calibration parameters can absorb, each candidate is
 scored, the identifiable ones refitted, and the decision rule says which effect, if any, to
 add. With --fit and --root the verification error of each fitted observable is split into
-surrogate error and the rest. See docs/discrepancy.md.
+surrogate error and the rest. --calibrated K (without --sensitivity): the root was solved for K
+of these observables, so the residual has n - K degrees of freedom (untestable at <= 0).
+See docs/discrepancy.md.
 )";
 
 using repose::app::read_json_file;
@@ -79,7 +82,8 @@ std::vector<ErrorSplit> error_splits(const std::vector<std::string>& fit_args,
 
 int run_discrepancy(const std::vector<std::string>& args) {
   const repose::app::Options opts(
-      args, {"measured", "verification", "sensitivity", "root", "alpha", "out"}, {"fit"});
+      args, {"measured", "verification", "sensitivity", "root", "alpha", "calibrated", "out"},
+      {"fit"});
   if (opts.help()) {
     fmt::print("{}", kUsage);
     return 0;
@@ -89,6 +93,14 @@ int run_discrepancy(const std::vector<std::string>& args) {
   const std::string out = opts.required("out");
   DecisionOptions options;
   options.alpha = opts.number_or("alpha", options.alpha);
+  const double calibrated = opts.number_or("calibrated", 0);
+  if (calibrated < 0 || calibrated != std::floor(calibrated))
+    throw repose::InputError("command line", "--calibrated", "must be an integer >= 0");
+  if (calibrated > 0 && opts.get("sensitivity"))
+    throw repose::InputError("command line", "--calibrated",
+                             "only without --sensitivity: with it the calibration parameters are "
+                             "its static_friction and rolling_friction rows");
+  options.calibrated_without_sensitivity = static_cast<int>(calibrated);
   if (!(options.alpha > 0 && options.alpha < 1)) {
     throw repose::InputError("command line", "--alpha", "must lie strictly between 0 and 1");
   }

@@ -13,6 +13,7 @@ from snakemake.utils import validate
 
 sys.path.insert(0, os.path.join(workflow.basedir, "scripts"))
 from design_points import design_points, verify_points  # noqa: E402
+from loop_points import read_points  # noqa: E402
 
 SCHEMA = os.path.join(workflow.basedir, "schemas", "config.schema.yaml")
 MANIFEST = ".manifest.json"
@@ -82,6 +83,13 @@ def check_inputs():
         if (c, config["analysis"]["response"]) not in have:
             raise WorkflowError(f"measured data {measured}: no rows with container '{c}' and "
                                 f"observable '{config['analysis']['response']}'")
+    effects = [c["effect"] for c in config["loop"]["candidates"]]
+    if len(set(effects)) != len(effects):
+        config_error(["loop", "candidates"], f"an effect is listed twice: {effects}")
+    if config["loop"]["pairs"] > config["verify"]["replicates"]:
+        config_error(["loop", "pairs"], f"{config['loop']['pairs']} pairs need as many verification "
+                     f"replicates (verify.replicates is {config['verify']['replicates']}): the "
+                     "pairs' base runs are the verification runs")
     for key, level_key in (("fixed_static_friction", "static_friction"),
                            ("fixed_rolling_friction", "rolling_friction")):
         if config["figures"][key] not in config["design"][level_key]:
@@ -147,14 +155,43 @@ def verify_design():
     return verify_points(config["variety"], roots, CONTAINERS, config["verify"]["replicates"])
 
 
+def loop_design():
+    """Sensitivity runs of the loop; known once the loop_design checkpoint has run."""
+    return read_points(checkpoints.loop_design.get().output.design)
+
+
+def loop_root_verify():
+    """The verification runs of the root group the loop works at."""
+    with open(checkpoints.loop_design.get().output.root) as f:
+        group = json.load(f)["group"]
+    return [p for p in verify_design() if int(p["root_group"]) == group]
+
+
+def after_design():
+    """Runs of the recalibrated model; known once the recalibrate checkpoint has run."""
+    return read_points(checkpoints.recalibrate.get().output.design)
+
+
+def synthetic_points(case=None):
+    """Runs that make synthetic measured data (rules/synthetic.smk): every case, or one."""
+    from loop_points import synthetic_points as points
+    cases = config.get("synthetic", {}).get("cases", [])
+    return [p for c in cases if case in (None, c["name"])
+            for p in points(config["variety"], c, CONTAINERS)]
+
+
+STAGE_POINTS = {"verify": verify_design, "loop": loop_design, "after": after_design,
+                "synthetic": synthetic_points}
+
+
 def point(wildcards):
-    """The design or verification point of a run directory."""
+    """The design, verification or loop point of a run directory."""
     if wildcards.stage == "runs":
         return DESIGN_BY_ID[wildcards.run_id]
-    for p in verify_design():
+    for p in STAGE_POINTS[wildcards.stage]():
         if p["run_id"] == wildcards.run_id:
             return p
-    raise WorkflowError(f"no verification run {wildcards.run_id} in {roots_file()}")
+    raise WorkflowError(f"no {wildcards.stage} run {wildcards.run_id}")
 
 
 def run_files(stage, name, points):
@@ -198,6 +235,6 @@ def profile_run():
 
 
 wildcard_constraints:
-    stage="runs|verify",
+    stage="runs|verify|loop|after|synthetic",
     run_id="[A-Za-z0-9_.-]+",
     container_name="|".join(CONTAINERS),

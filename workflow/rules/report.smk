@@ -14,6 +14,7 @@ FIGURES = {
     "bottom_contacts_vs_rolling_friction": "17",
     "response_surfaces": "18",
     "profile_fit": "",
+    "loop_residuals": "",
 }
 
 
@@ -130,6 +131,10 @@ rule report:
         fits=expand(f"{R}/fit/{{container_name}}.json", container_name=CONTAINERS),
         roots=f"{R}/roots.json",
         verification=f"{R}/verification.csv",
+        discrepancy=f"{R}/loop/discrepancy.json",
+        loop_root=f"{R}/loop/root.json",
+        loop_table=f"{R}/loop/before_after.csv",
+        loop_summary=f"{R}/loop/summary.json",
         ledger=f"{R}/ledger.csv",
         measured=MEASURED,
         paper_table2=f"{PAPER}/table2_measured_angles.csv",

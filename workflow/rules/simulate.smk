@@ -1,5 +1,6 @@
 # Stage 2: one run file, one simulation and one measurement per run id, for the design
-# (stage "runs") and for the verification at the roots (stage "verify") alike.
+# (stage "runs"), the verification at the roots (stage "verify"), the loop's sensitivity runs
+# (stage "loop") and the runs of the recalibrated model (stage "after") alike.
 
 
 def prepare_sets(wildcards):
@@ -27,6 +28,7 @@ rule prepare:
         static_friction=lambda wc: point(wc)["static_friction"],
         rolling_friction=lambda wc: point(wc)["rolling_friction"],
         seed=lambda wc: point(wc)["seed"],
+        effects=lambda wc: [e for e in point(wc).get("effects", "").split(";") if e],
         set=prepare_sets,
     log:
         f"{R}/logs/prepare/{{stage}}/{{run_id}}.log",

@@ -46,14 +46,22 @@ rule collect_verification:
         "../scripts/collect_verification.py"
 
 
-# Every simulation of this variety (design and verification): parameters, engine, cost, results.
+# Every simulation of this variety (design, verification, loop): parameters, engine, cost, results.
+def all_runs(name):
+    def inputs(wildcards):
+        return (run_files("runs", name, DESIGN) + run_files("verify", name, verify_design())
+                + run_files("loop", name, loop_design()) + run_files("after", name, after_design()))
+    return inputs
+
+
 rule ledger:
     input:
         design=f"{R}/design.csv",
         verify_design=f"{R}/verify_design.csv",
-        results=lambda wc: run_files("runs", "result.h5", DESIGN) + verify_run_files("result.h5")(wc),
-        measurements=lambda wc: run_files("runs", "measurement.json", DESIGN)
-        + verify_run_files("measurement.json")(wc),
+        loop_design=f"{R}/loop/design.csv",
+        after_design=f"{R}/loop/after_design.csv",
+        results=all_runs("result.h5"),
+        measurements=all_runs("measurement.json"),
     output:
         ledger=f"{R}/ledger.csv",
         ledger_m=m(f"{R}/ledger.csv"),

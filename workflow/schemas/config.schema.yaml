@@ -6,7 +6,7 @@ description: >
 type: object
 additionalProperties: false
 required: [variety, varieties_dir, materials, containers_dir, results, engine, design, prepare,
-           simulation, analysis, verify, figures, resources]
+           simulation, analysis, verify, loop, figures, resources]
 properties:
   variety: {type: string, pattern: "^[A-Za-z0-9_.-]+$", description: "folder name under varieties_dir"}
   varieties_dir: {type: string}
@@ -55,6 +55,61 @@ properties:
     required: [replicates]
     properties:
       replicates: {type: integer, minimum: 1, maximum: 100}
+  loop:
+    type: object
+    additionalProperties: false
+    required: [alpha, pairs, after_replicates, steps, candidates]
+    properties:
+      alpha: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      pairs: {type: integer, minimum: 2, maximum: 100,
+              description: "common-seed pairs per container; at most verify.replicates"}
+      after_replicates: {type: integer, minimum: 2, maximum: 100}
+      steps:
+        type: object
+        additionalProperties: false
+        required: [static_friction, rolling_friction]
+        properties:
+          static_friction: {type: number, exclusiveMinimum: 0}
+          rolling_friction: {type: number, exclusiveMinimum: 0}
+      candidates:
+        type: array
+        description: "candidate effects (repose prepare --effect NAME) with a plausible step of their parameter"
+        items:
+          type: object
+          additionalProperties: false
+          required: [effect, step]
+          properties:
+            effect: {enum: [size_std, wall_static_friction, wall_rolling_friction, cohesion,
+                            rolling_model_epsd, aspect_scale, stiffness_scale]}
+            step: {type: number, exclusiveMinimum: 0}
+  synthetic:
+    type: object
+    description: "synthetic measured data with an undeclared effect (rules/synthetic.smk); optional"
+    additionalProperties: false
+    required: [cases, observables, noise]
+    properties:
+      cases:
+        type: array
+        items:
+          type: object
+          additionalProperties: false
+          required: [name, effect, static_friction, rolling_friction, replicates]
+          properties:
+            name: {type: string, pattern: "^[A-Za-z0-9_.-]+$"}
+            effect: {enum: [none, size_std, wall_static_friction, wall_rolling_friction, cohesion,
+                            rolling_model_epsd, aspect_scale, stiffness_scale]}
+            theta: {type: number}
+            static_friction: {type: number, minimum: 0}
+            rolling_friction: {type: number, minimum: 0}
+            replicates: {type: integer, minimum: 2, maximum: 100}
+      observables:
+        type: object
+        description: "per container: the observables written to measured.csv"
+        additionalProperties: {type: array, minItems: 1, items: {type: string}}
+      noise:
+        type: object
+        description: "per observable: sd of the Gaussian measurement noise added, in its unit"
+        additionalProperties: {type: number, minimum: 0}
   figures:
     type: object
     additionalProperties: false

@@ -10,6 +10,8 @@ cmd = [p.engine, "prepare", "--variety", p.variety_dir, "--container", i.contain
        "--materials", i.materials,
        "--static-friction", repr(p.static_friction), "--rolling-friction", repr(p.rolling_friction),
        "--seed", str(p.seed), "--out", snakemake.output.run]
+for e in p.effects:
+    cmd += ["--effect", e]
 for s in p.set:
     cmd += ["--set", s]
 job.log.run(cmd)  # repose prepare writes its output atomically

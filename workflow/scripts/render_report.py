@@ -16,7 +16,9 @@ import sys
 import yaml
 
 sys.path.insert(0, snakemake.scriptdir)
+from html_tables import fmt, table  # noqa: E402
 from provenance import Job, atomic_output, engine_identity, utc_now  # noqa: E402
+from report_loop import loop_section  # noqa: E402
 
 job = Job(snakemake)
 i, p = snakemake.input, snakemake.params
@@ -27,28 +29,6 @@ PAPER_TERMS = ["b0", "b1_x1", "b2_x2", "b12_x1x2", "b11_x1sq", "b22_x2sq"]
 def read_csv(path):
     with open(path) as f:
         return list(csv.DictReader(f))
-
-
-def fmt(v, digits=2):
-    if v is None or v == "":
-        return "–"
-    try:
-        x = float(v)
-    except (TypeError, ValueError):
-        return html.escape(str(v))
-    if x != x:
-        return "–"
-    return f"{x:.{digits}f}" if abs(x) < 1e5 else f"{x:.3g}"
-
-
-def table(head, rows, left=1):
-    """HTML table; the first ``left`` columns are left-aligned labels."""
-    out = ["<table><tr>" + "".join(f"<th{' class=l' if k < left else ''}>{html.escape(h)}</th>"
-                                   for k, h in enumerate(head)) + "</tr>"]
-    for r in rows:
-        out.append("<tr>" + "".join(f"<td{' class=l' if k < left else ''}>{c}</td>"
-                                    for k, c in enumerate(r)) + "</tr>")
-    return "\n".join(out) + "</table>"
 
 
 def mean_sd(vals):
@@ -188,7 +168,7 @@ for b in sorted(glob.glob(os.path.join(p.benchmarks, "**", "*.tsv"), recursive=T
         rec = next(csv.DictReader(f, delimiter="\t"))
     per_rule.setdefault(rule, []).append(float(rec["s"]))
 ORDER = ["check_variety", "design", "prepare", "simulate", "measure", "collect_runs", "fit", "solve",
-         "verify_design", "collect_verification", "ledger", "figures"]
+         "verify_design", "collect_verification", "loop", "ledger", "figures"]
 rules_sorted = sorted(per_rule, key=lambda r: (ORDER.index(r) if r in ORDER else len(ORDER), r))
 rows = [[r, len(per_rule[r]), fmt(sum(per_rule[r]), 1), fmt(statistics.fmean(per_rule[r]), 1),
          fmt(max(per_rule[r]), 1)] for r in rules_sorted]
@@ -221,6 +201,14 @@ provenance = (table(["", ""], prov_rows) + "<p class=note>Every artefact has a m
               + "</code>.</p><h3>Configuration</h3><pre>"
               + html.escape(yaml.safe_dump(json.loads(json.dumps(dict(p.config))), sort_keys=False)) + "</pre>")
 
+with open(i.discrepancy) as f:
+    discrepancy = json.load(f)
+with open(i.loop_summary) as f:
+    loop_summary = json.load(f)
+with open(i.loop_root) as f:
+    loop_root = json.load(f)
+loop = loop_section(discrepancy, read_csv(i.loop_table), loop_summary, loop_root)
+
 with open(i.template) as f:
     tpl = string.Template(f.read())
 with open(i.style) as f:
@@ -228,7 +216,7 @@ with open(i.style) as f:
 page = tpl.substitute(variety=html.escape(p.variety), style=style, generated=utc_now(),
                       engine_version=eng["version"], engine_commit=eng["git_commit"], response=p.response,
                       replicates=replicates, table2=table2, table4=table4, equations=equations,
-                      anova=anova, roots=root_html, verification=verification, figures=figures,
+                      anova=anova, roots=root_html, verification=verification, loop=loop, figures=figures,
                       timings=timings, provenance=provenance)
 with atomic_output(snakemake.output.html) as f:
     f.write(page)

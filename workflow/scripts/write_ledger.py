@@ -11,7 +11,7 @@ from provenance import Job, atomic_output, sha256_file  # noqa: E402
 OBSERVABLES = ["angle", "averaged_angle", "cone_angle", "heap_height", "heap_base_radius", "discharged_fraction",
                "fill_height", "bulk_density"]
 COLUMNS = (["run_id", "stage", "container", "static_friction", "rolling_friction", "replicate",
-            "seed", "root_group", "engine_version", "git_commit", "stiffness_scale", "time_step",
+            "seed", "root_group", "parameter", "delta", "effects", "engine_version", "git_commit", "stiffness_scale", "time_step",
             "clumps", "steps", "end_time", "stop_reason", "wall_time_s", "start_utc"]
            + OBSERVABLES + ["result_sha256"])
 
@@ -23,10 +23,10 @@ def attr(meta, key):
 
 job = Job(snakemake)
 points = []
-for table in (snakemake.input.design, snakemake.input.verify_design):
+i = snakemake.input
+for table in (i.design, i.verify_design, i.loop_design, i.after_design):
     with open(table) as f:
         points += list(csv.DictReader(f))
-i = snakemake.input
 if not (len(points) == len(i.results) == len(i.measurements)):
     sys.exit(f"ledger: {len(points)} runs in the design tables, {len(i.results)} results")
 rows = []

@@ -122,7 +122,13 @@ DiscrepancyReport analyse(ResidualSet residuals, std::optional<SensitivitySplit>
                      "the sensitivities to the calibration parameters are linearly dependent on "
                      "these observables, so they cannot be refitted separately");
   }
-  report.decision = decide(report.attribution, deltas, options);
+  auto& a = report.attribution;
+  if (!report.sensitivities && options.calibrated_without_sensitivity > 0) {
+    a.calibration_parameters = options.calibrated_without_sensitivity;
+    a.base.dof = static_cast<int>(n) - options.calibrated_without_sensitivity;
+    if (a.base.dof <= 0) a.base.p.reset();
+  }
+  report.decision = decide(a, deltas, options);
   return report;
 }
 

@@ -275,3 +275,46 @@ TEST_CASE("repose discrepancy rejects bad input naming the file and the field",
     CHECK(run.err.find("--alhpa") != std::string::npos);
   }
 }
+
+TEST_CASE("repose discrepancy --calibrated: two angles solved for are untestable, not unexplained",
+          "[discrepancy][cli]") {
+  cli::Workdir w("calibrated");
+  // Only the two calibrated angles, measured 3 sd away from the simulation: beyond noise if the
+  // calibration is ignored, untestable once it is counted.
+  std::string measured = "container,observable,replicate,value,unit\n";
+  std::string verify = "container,replicate,seed,angle\n";
+  for (const char* c : {"acrylic_box", "aluminium_cylinder"}) {
+    for (int k = 0; k < 3; ++k) {
+      measured += fmt::format("{},angle,{},{},deg\n", c, k + 1, 30.0 + kPattern[k]);
+      verify += fmt::format("{},{},{},{}\n", c, k + 1, 10 + k, 27.0 + kPattern[k]);
+    }
+  }
+  w.write("measured.csv", measured);
+  w.write("verify.csv", verify);
+  const auto base = "discrepancy --measured " + w.path("measured.csv") + " --verification " +
+                    w.path("verify.csv") + " --out " + w.path("d.json");
+  SECTION("without it: the residual is tested on 2 dof and is beyond noise") {
+    REQUIRE(w.repose(base).exit_code == 0);
+    const json d = json::parse(w.read("d.json"));
+    CHECK(d["chi_square"]["after_refit"]["dof"] == 2);
+    CHECK(d["decision"]["outcome"] == "unexplained residual");
+  }
+  SECTION("with --calibrated 2: no degrees of freedom are left") {
+    const auto run = w.repose(base + " --calibrated 2");
+    INFO(run.err);
+    REQUIRE(run.exit_code == 0);
+    const json d = json::parse(w.read("d.json"));
+    CHECK(d["chi_square"]["after_refit"]["dof"] == 0);
+    CHECK(d["chi_square"]["after_refit"]["p"].is_null());
+    CHECK(d["chi_square"]["after_refit"]["calibration_parameters"] == 2);
+    CHECK(d["decision"]["outcome"] == "untestable");
+    // The residual at the root is still reported: 3 deg with se sqrt(1/3 + 1/3).
+    CHECK(d["residuals"][0]["residual"].get<double>() == Approx(3.0));
+  }
+  SECTION("with --sensitivity it is refused: the rows say what was calibrated") {
+    w.write("sens.csv", "parameter,delta,container,replicate,seed,angle\n");
+    const auto run = w.repose(base + " --calibrated 2 --sensitivity " + w.path("sens.csv"));
+    CHECK(run.exit_code == 2);
+    CHECK(run.err.find("--calibrated") != std::string::npos);
+  }
+}

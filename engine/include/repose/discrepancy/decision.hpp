@@ -25,6 +25,10 @@ const char* outcome_name(Outcome o);
 struct DecisionOptions {
   double alpha = 0.05;
   double min_aic_gain = 2.0;
+  // Calibration parameters the root was solved for on these observables, when their
+  // sensitivities were not measured: the refit cannot be formed, but its degrees of freedom are
+  // still n - calibrated (at most zero: untestable, not "unexplained").
+  int calibrated_without_sensitivity = 0;
 };
 
 struct Decision {

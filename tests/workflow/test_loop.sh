@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# Closing the loop, proven at smoke scale on synthetic data (DESIGN.md §7): measured data made by
+# the engine with a hidden effect (config/synthetic_smoke.yaml) are calibrated like any variety;
+# the loop must name the hidden effect and cut the held-out error by at least half, and on data
+# made with no hidden effect find no significant residual and add nothing. The answers are read
+# here, by the test, never by the workflow.
+source "$(dirname "$0")/lib.sh"
+LOOP_RESULTS=$WORK/loop-results
+SYN=$LOOP_RESULTS/synthetic
+LOOP_ENGINE=$WORK/engine-loop/repose  # its own copy: the other tests perturb theirs
+rm -rf "$LOOP_RESULTS" "$WORK/engine-loop"
+mkdir -p "$WORK/engine-loop" && cp "$ENGINE_SRC" "$LOOP_ENGINE"
+cat > "$WORK/loop.yaml" <<YAML
+engine: $LOOP_ENGINE
+containers_dir: $CONTAINERS
+results: $LOOP_RESULTS
+YAML
+loop_smk() {
+  "$SNAKEMAKE" "$@" --profile workflow/profiles/smoke --configfile config/smoke.yaml \
+    config/loop_smoke.yaml config/synthetic_smoke.yaml "$WORK/loop.yaml"
+}
+start=$(date +%s)
+if ! loop_smk synthetic_data > "$WORK/loop-synthetic.log" 2>&1; then
+  fail "synthetic data" "snakemake failed: $(grep -i error "$WORK/loop-synthetic.log" | tail -3)"; finish
+fi
+pass "synthetic data for 3 cases in $(( $(date +%s) - start )) s"
+
+# The variety folders say nothing about what made them.
+if grep -rqiE "cohesion|wall_static|hidden|theta" "$SYN/varieties" --include=*.json --include=*.csv; then
+  fail "sealed" "a synthetic variety folder mentions the effect: $(grep -rliE 'cohesion|wall_static|hidden|theta' "$SYN/varieties")"
+else
+  pass "the synthetic variety folders declare no effect"
+fi
+
+for case in tiny_hidden_cohesion tiny_hidden_wall_friction tiny_no_effect; do
+  start=$(date +%s)
+  if ! loop_smk all --config varieties_dir="$SYN/varieties" variety="$case" > "$WORK/loop-$case.log" 2>&1; then
+    fail "$case" "pipeline failed: $(grep -i error "$WORK/loop-$case.log" | tail -3)"; continue
+  fi
+  secs=$(( $(date +%s) - start ))
+  /usr/bin/python3 - "$LOOP_RESULTS/$case/loop/summary.json" "$SYN/answers/$case.json" "$secs" <<'PY'
+import json, sys
+s, a, secs = json.load(open(sys.argv[1])), json.load(open(sys.argv[2])), sys.argv[3]
+h = s["held_out_rms_normalised_error"]
+print(f"  {a['case']}: hidden {a['effect']} (theta {a['theta']}); outcome '{s['outcome']}', chosen "
+      f"{s['chosen']}, held-out RMS error/sd {h['before']} -> {h['after']} ({secs} s)")
+print(f"  verdict: {s['verdict']}")
+if a["effect"] == "none":
+    ok = s["outcome"] == "residual within noise" and s["added"] is None
+    print(("PASS" if ok else "FAIL") + f" {a['case']}: no significant residual, nothing added"
+          + ("" if ok else f": outcome '{s['outcome']}', added {s['added']}"))
+else:
+    named = s["chosen"] == a["effect"]
+    print(("PASS" if named else "FAIL") + f" {a['case']}: names the hidden effect {a['effect']}"
+          + ("" if named else f": chose {s['chosen']} ({s['outcome']})"))
+    cut = h["ratio"] is not None and h["ratio"] <= 0.5
+    print(("PASS" if cut else "FAIL") + f" {a['case']}: held-out error cut by at least half"
+          + f" (ratio {h['ratio']})")
+PY
+done 2>&1 | tee "$WORK/loop-verdicts.log"
+FAILED=$((FAILED + $(grep -c '^FAIL' "$WORK/loop-verdicts.log")))
+# The report carries the loop section and its figure.
+html=$LOOP_RESULTS/tiny_hidden_cohesion/report/index.html
+if [ -s "$html" ] && grep -q 'id="loop"' "$html" && grep -q 'fig-loop_residuals' "$html"; then
+  pass "report has the loop section and figure"
+else
+  fail "report" "no loop section or figure in $html"
+fi
+finish

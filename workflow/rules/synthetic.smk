@@ -1,0 +1,42 @@
+# Synthetic "measured" data with an undeclared effect, to prove the loop (DESIGN.md §7,
+# docs/discrepancy.md): each case of config "synthetic" runs the engine with a hidden effect at a
+# known strength and known mu_s, mu_r, measures the heaps, adds measurement noise, and writes a
+# new variety folder <results>/synthetic/varieties/<case>/ (the base variety's files and the
+# made measured.csv; nothing in it declares the effect). What made the data goes to a sealed
+# answer file, <results>/synthetic/answers/<case>.json, that no calibration rule reads.
+# Target: `snakemake synthetic_data`; then calibrate a case as any variety:
+#   --config varieties_dir=<results>/synthetic/varieties variety=<case>
+SYNTHETIC_CASES = {c["name"]: c for c in config.get("synthetic", {}).get("cases", [])}
+SYN_DIR = os.path.join(config["results"], "synthetic")
+
+
+rule synthetic_data:
+    input:
+        measured=[f"{SYN_DIR}/varieties/{c}/measured.csv" for c in SYNTHETIC_CASES],
+        answers=[f"{SYN_DIR}/answers/{c}.json" for c in SYNTHETIC_CASES],
+
+
+rule synthetic_variety:
+    input:
+        variety=VARIETY_FILES,
+        measurements=lambda wc: run_files("synthetic", "measurement.json",
+                                          synthetic_points(wc.case)),
+    output:
+        measured=f"{SYN_DIR}/varieties/{{case}}/measured.csv",
+        measured_m=m(f"{SYN_DIR}/varieties/{{case}}/measured.csv"),
+        answer=f"{SYN_DIR}/answers/{{case}}.json",
+        answer_m=m(f"{SYN_DIR}/answers/{{case}}.json"),
+    params:
+        case=lambda wc: SYNTHETIC_CASES[wc.case],
+        points=lambda wc: synthetic_points(wc.case),
+        base_variety_dir=VARIETY_DIR,
+        observables=lambda wc: config["synthetic"]["observables"],
+        noise=lambda wc: config["synthetic"]["noise"],
+    log:
+        f"{R}/logs/synthetic/{{case}}.log",
+    benchmark:
+        f"{R}/benchmarks/synthetic/{{case}}.tsv"
+    resources:
+        **res("synthetic"),
+    script:
+        "../scripts/make_synthetic_variety.py"

@@ -1,0 +1,86 @@
+"""Runs of the closing-the-loop stage (docs/discrepancy.md, docs/workflow.md).
+
+Sensitivity runs (stage "loop") sit at the root the loop works at, one parameter stepped at a
+time, each paired with a verification run of that root by sharing its seed (common random
+numbers: the pair differs only by the step, so the difference is the sensitivity, not the
+scatter between seeds). Run ids: ``<container>-root<g>-<parameter>-<replicate>``.
+
+Runs after recalibration (stage "after") sit at the recalibrated point with the chosen effect
+on. They are a fresh check, so their seeds are new: ``seed_for`` of the container with an
+"after" suffix. Run ids: ``<container>-after-<replicate>``.
+
+``effects`` is the run's ``repose prepare --effect`` list as "name=value" joined by ";".
+"""
+from design_points import seed_for
+
+LOOP_FIELDS = ["run_id", "stage", "container", "static_friction", "rolling_friction",
+               "replicate", "seed", "root_group", "parameter", "delta", "effects"]
+
+
+def sensitivity_points(variety, root, containers, pairs, steps, candidates):
+    """root: {"group", "x1", "x2"}; steps: calibration parameter -> step; candidates: effect ->
+    plausible step (its theta)."""
+    points = []
+    params = [(name, delta) for name, delta in steps.items()] + list(candidates.items())
+    for container in containers:
+        for rep in range(1, pairs + 1):
+            seed = seed_for(variety, container, root["x1"], root["x2"], rep)
+            for name, delta in params:
+                x1, x2, effects = root["x1"], root["x2"], ""
+                if name == "static_friction":
+                    x1 += delta
+                elif name == "rolling_friction":
+                    x2 += delta
+                else:
+                    effects = f"{name}={delta!r}"
+                points.append({
+                    "run_id": f"{container}-root{root['group']}-{name}-{rep}",
+                    "stage": "loop", "container": container,
+                    "static_friction": x1, "rolling_friction": x2, "replicate": rep,
+                    "seed": seed, "root_group": root["group"], "parameter": name,
+                    "delta": delta, "effects": effects,
+                })
+    return points
+
+
+def after_points(variety, point, containers, replicates):
+    """point: {"x1", "x2", "effects"} after recalibration."""
+    points = []
+    for container in containers:
+        for rep in range(1, replicates + 1):
+            points.append({
+                "run_id": f"{container}-after-{rep}", "stage": "after", "container": container,
+                "static_friction": point["x1"], "rolling_friction": point["x2"],
+                "replicate": rep, "seed": seed_for(variety, container + "|after", point["x1"],
+                                                   point["x2"], rep),
+                "root_group": point["group"], "parameter": "", "delta": "",
+                "effects": point["effects"],
+            })
+    return points
+
+
+def synthetic_points(variety, case, containers):
+    """Runs that make a synthetic case's measured data: the hidden effect at theta, at the case's
+    mu_s, mu_r; seeds of their own. Run ids: ``<case>-<container>-<replicate>``."""
+    effects = "" if case["effect"] == "none" else f"{case['effect']}={float(case['theta'])!r}"
+    x1, x2 = float(case["static_friction"]), float(case["rolling_friction"])
+    return [{"run_id": f"{case['name']}-{container}-{rep}", "stage": "synthetic",
+             "container": container, "static_friction": x1, "rolling_friction": x2,
+             "replicate": rep,
+             "seed": seed_for(f"{variety}|synthetic|{case['name']}", container, x1, x2, rep),
+             "root_group": "", "parameter": "", "delta": "", "effects": effects}
+            for container in containers for rep in range(1, case["replicates"] + 1)]
+
+
+def read_points(path):
+    """A design table back as points with numbers as numbers."""
+    import csv
+    out = []
+    with open(path) as f:
+        for r in csv.DictReader(f):
+            r["static_friction"] = float(r["static_friction"])
+            r["rolling_friction"] = float(r["rolling_friction"])
+            r["replicate"] = int(r["replicate"])
+            r["seed"] = int(r["seed"])
+            out.append(r)
+    return out

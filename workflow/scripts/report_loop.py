@@ -1,0 +1,82 @@
+"""The report's closing-the-loop section: the residual at the loop's root, the candidate scores,
+the decision, and every observable's error before and after (docs/discrepancy.md)."""
+import html
+
+from html_tables import fmt, table
+
+
+def _p(v):
+    return "–" if v is None else (f"{v:.2g}" if v >= 1e-3 else f"{v:.1e}")
+
+
+def loop_section(discrepancy, before_after, summary, root_choice):
+    d, s = discrepancy, summary
+    dec = d["decision"]
+    cls = "ok" if dec["outcome"] in ("residual within noise", "effect chosen") else "bad"
+    out = [f"<p class={cls}><strong>{html.escape(dec['outcome'])}</strong>: "
+           f"{html.escape(dec['verdict'])}</p>"]
+    root = s["root"]
+    out.append(f"<p class=note>At root group {root['group']} (μs {root['x1']:.4f}, μr "
+               f"{root['x2']:.4f}), the admissible root whose verification is closest to the "
+               "measured means. Residual = measured − simulated mean; se from both sides' "
+               "replicates.</p>")
+    rows = [[r["container"], r["observable"], r["unit"],
+             f"{fmt(r['measured']['mean'], 4)} ± {fmt(r['measured']['sd'], 4)} ({r['measured']['n']})",
+             f"{fmt(r['simulated']['mean'], 4)} ± {fmt(r['simulated']['sd'], 4)} ({r['simulated']['n']})",
+             f"{fmt(r['residual'], 4)} ± {fmt(r['se'], 4)}", fmt(r["z"])] for r in d["residuals"]]
+    out.append("<h3>Residual at the root</h3>" + table(
+        ["container", "observable", "unit", "measured mean ± sd (n)", "simulated mean ± sd (n)",
+         "residual ± se", "z"], rows, left=3))
+    chi = d["chi_square"]
+    out.append(f"<p>χ² at the root {fmt(chi['at_root']['value'])} on {chi['at_root']['dof']} dof "
+               f"(p {_p(chi['at_root']['p'])}); after refitting μs, μr "
+               f"{fmt(chi['after_refit']['value'])} on {chi['after_refit']['dof']} dof "
+               f"(p {_p(chi['after_refit']['p'])}).</p>")
+    if d["error_split"]:
+        rows = [[e["container"], e["observable"], fmt(e["residual"]),
+                 f"{fmt(e['surrogate_error'])} ± {fmt(e['surrogate_error_se'])}",
+                 f"{fmt(e['rest'])} ± {fmt(e['rest_se'])}"] for e in d["error_split"]]
+        out.append("<h3>Error split of the calibrated observables</h3>" + table(
+            ["container", "observable", "residual", "surrogate error ± se (surface − simulation)",
+             "rest ± se (measured − surface)"], rows, left=2))
+    if d["candidates"]:
+        rows = []
+        for c in d["candidates"]:
+            aug = c["augmented"]
+            theta = next((q for q in aug["parameters"] if q["parameter"] == c["parameter"]),
+                         None) if aug else None
+            rows.append([html.escape(c["parameter"]), fmt(c["delta"], 4),
+                         fmt(c["unabsorbed_norm"]), fmt(c["cosine_with_calibration"]),
+                         "yes" if c["identifiable"] else "no", fmt(c["t"]), _p(c["p"]),
+                         fmt(aug["aic"]) if aug else "–",
+                         f"{fmt(theta['change'], 4)} ± {fmt(theta['change_se'], 4)}" if theta else "–"])
+        out.append("<h3>Candidate effects</h3>" + table(
+            ["effect", "step θ", "‖P s‖_W", "cos with μs, μr", "identifiable", "T", "p",
+             "AIC (base " + fmt(d["base_refit"]["aic"]) + ")", "fitted θ ± se"], rows)
+            + "<p class=note>‖P s‖_W: what μs and μr cannot mimic of one plausible step, in noise "
+              "sds (identifiable ≥ 1). T ~ χ²(1) under “no such effect”; a pick needs p below "
+              f"α/K = {_p(dec['candidate_threshold'])} and an AIC gain of at least 2.</p>")
+    else:
+        out.append("<p class=note>No sensitivity runs: " + html.escape(
+            root_choice.get("why_no_sensitivities") or "no candidates were given") + "</p>")
+    if s["added"]:
+        a = s["added"]
+        out.append(f"<h3>Recalibrated with {html.escape(a['effect'])}</h3><p>θ = "
+                   f"{a['theta']:.4g} ± {a['theta_se']:.2g}, μs = {a['static_friction']:.4f} ± "
+                   f"{a['static_friction_se']:.2g}, μr = {a['rolling_friction']:.4f} ± "
+                   f"{a['rolling_friction_se']:.2g}"
+                   + (f"; clamped: {html.escape(str(s['clamped']))}" if s["clamped"] else "")
+                   + "</p>")
+    rows = [[r["container"], r["observable"], r["role"],
+             f"{fmt(r['measured_mean'], 4)} ± {fmt(r['measured_sd'], 4)}",
+             f"{fmt(r['before_error'], 4)} ± {fmt(r['before_error_u'], 4)}",
+             f"{fmt(r['after_error'], 4)} ± {fmt(r['after_error_u'], 4)}" if s["added"] else "(nothing added)"]
+            for r in before_after]
+    h = s["held_out_rms_normalised_error"]
+    out.append("<h3>Error before and after</h3>" + table(
+        ["container", "observable", "role", "measured mean ± sd", "error before ± u",
+         "error after ± u"], rows, left=3)
+        + f"<p>Held-out observables, RMS of error / measured sd: before {fmt(h['before'])}, "
+          f"after {fmt(h['after'])}" + (f" (ratio {fmt(h['ratio'])})" if h["ratio"] is not None
+                                        and s["added"] else "") + ".</p>")
+    return "\n".join(out)
