@@ -1,7 +1,8 @@
 // repose prepare --variety DIR --container FILE --static-friction X --rolling-friction Y --seed N
-//                [--materials FILE] [--engine FILE] [--name NAME] [--set PATH=VALUE ...]
-//                --out RUN.json
+//                [--materials FILE] [--engine FILE] [--name NAME] [--effect NAME=VALUE ...]
+//                [--set PATH=VALUE ...] --out RUN.json
 #include <cmath>
+#include <string>
 
 #include <fmt/core.h>
 
@@ -9,38 +10,46 @@
 #include "options.hpp"
 #include "repose/atomic_file.hpp"
 #include "repose/error.hpp"
+#include "repose/scenario/effects.hpp"
 #include "repose/scenario/prepare.hpp"
 
 namespace {
 
-constexpr const char* kHelp =
+constexpr const char* kUsage =
     "usage: repose prepare --variety DIR --container FILE --static-friction X\n"
     "                      --rolling-friction Y --seed N --out RUN.json\n"
     "                      [--materials FILE] [--engine FILE] [--name NAME]\n"
-    "                      [--set PATH=VALUE ...]\n\n"
+    "                      [--effect NAME=VALUE ...] [--set PATH=VALUE ...]\n\n"
     "Assembles one fully resolved run file (docs/scenarios.md): the variety's templates (with\n"
     "its volume_scale), mix and size distribution; the container's walls, generation, lift,\n"
     "stop rule; materials and interactions (corn-corn restitution from the materials file,\n"
     "static and rolling friction from X and Y); time step and stiffness scale from the engine\n"
-    "defaults; the seed. --set replaces one field of the assembled file (dotted path, array\n"
-    "indices as numbers, VALUE as JSON: --set time.stiffness_scale=0.001, --set\n"
-    "insertions.0.count=200); a path that is not in the file is an error. The result is\n"
+    "defaults; the seed. --effect applies one candidate model effect (listed below) with\n"
+    "parameter VALUE, a number; 0 is always the base model; each effect at most once; recorded\n"
+    "in source.effects; applied before --set. --set replaces one field of the assembled file\n"
+    "(dotted path, array indices as numbers, VALUE as JSON: --set time.stiffness_scale=0.001,\n"
+    "--set insertions.0.count=200); a path that is not in the file is an error. The result is\n"
     "validated as a run file and written atomically.\n\n"
     "  --materials  default: CONTAINER/../../materials.json (data/materials.json)\n"
     "  --engine     default: CONTAINER/../../engine_defaults.json (data/engine_defaults.json)\n"
-    "Exit 0 on success, 2 on bad input (the message names the file and the field).\n";
+    "Exit 0 on success, 2 on bad input (the message names the file and the field).\n\n"
+    "Effects (--effect NAME=VALUE):\n";
+
+std::string help() {
+  return kUsage + repose::scenario::effects_help();
+}
 
 int prepare(const std::vector<std::string>& args) {
   if (args.empty()) {
-    fmt::print(stderr, "{}", kHelp);
+    fmt::print(stderr, "{}", help());
     return 2;
   }
   const repose::app::Options opt(args,
                                  {"variety", "container", "materials", "engine", "name",
                                   "static-friction", "rolling-friction", "seed", "out"},
-                                 {"set"});
+                                 {"set", "effect"});
   if (opt.help()) {
-    fmt::print("{}", kHelp);
+    fmt::print("{}", help());
     return 0;
   }
   repose::scenario::PrepareInputs in;
@@ -58,6 +67,10 @@ int prepare(const std::vector<std::string>& args) {
   if (seed < 0 || seed != std::floor(seed) || seed > 9.0e15)
     throw repose::InputError("command line", "--seed", "must be an integer >= 0");
   in.seed = static_cast<std::uint64_t>(seed);
+  for (const auto& text : opt.all("effect")) {
+    const auto [name, value] = repose::app::split_assignment(text, "--effect");
+    in.effects.emplace_back(name, repose::scenario::parse_effect_value(name, value));
+  }
   for (const auto& text : opt.all("set"))
     in.overrides.push_back(repose::app::split_assignment(text, "--set"));
   const std::string out = opt.required("out");

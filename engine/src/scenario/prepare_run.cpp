@@ -9,6 +9,7 @@
 #include "repose/error.hpp"
 #include "repose/run_file.hpp"
 #include "repose/scenario/container.hpp"
+#include "repose/scenario/effects.hpp"
 #include "repose/scenario/prepare.hpp"
 #include "repose/variety/variety.hpp"
 #include "repose/version.hpp"
@@ -148,6 +149,7 @@ json prepare_run(const PrepareInputs& in) {
     throw InputError("command line", "--static-friction", "must be a finite number >= 0");
   if (!(in.rolling_friction >= 0) || !std::isfinite(in.rolling_friction))
     throw InputError("command line", "--rolling-friction", "must be a finite number >= 0");
+  check_effects(in.effects);
   const variety::Variety v = variety::load_variety(in.variety_dir, in.materials_file);
   const Container c = load_container(in.container_file);
 
@@ -166,6 +168,10 @@ json prepare_run(const PrepareInputs& in) {
                  {"clear_walls", {lifted_wall_name(c)}},
                  {"rest_kinetic_energy", c.stop.rest_kinetic_energy},
                  {"rest_hold", c.stop.rest_hold}};
+  // Before --set, so that an override is what the file says whatever the effects did.
+  apply_effects(run, in.effects);
+  json effects = json::object();
+  for (const auto& [name, theta] : in.effects) effects[name] = theta == 0 ? 0.0 : theta;
   json overrides = json::array();
   for (const auto& [path, value] : in.overrides) {
     if (path == "source" || path.rfind("source.", 0) == 0)
@@ -187,6 +193,7 @@ json prepare_run(const PrepareInputs& in) {
       {"engine_defaults", in.engine_defaults_file.string()},
       {"static_friction", in.static_friction},
       {"rolling_friction", in.rolling_friction},
+      {"effects", effects},
       {"overrides", overrides},
       {"measure", c.measure}};
   // The file must load exactly as written: validate it now, naming the overridden result.

@@ -19,6 +19,8 @@ struct PrepareInputs {
   std::string name;  // empty: made from container, variety, factors and seed
   // "--set PATH=VALUE" in order: PATH addresses the assembled run file, VALUE is JSON.
   std::vector<std::pair<std::string, std::string>> overrides;
+  // "--effect NAME=VALUE" (repose/scenario/effects.hpp), applied before the overrides.
+  std::vector<std::pair<std::string, double>> effects;
 };
 
 nlohmann::json prepare_run(const PrepareInputs& in);

@@ -1,0 +1,40 @@
+// Candidate model effects of `repose prepare --effect NAME=VALUE` (docs/scenarios.md, "Effects"):
+// each is one real parameter theta of something the base model lacks, applied to the assembled
+// run file. theta = 0 leaves the file exactly as it was, because the closing-the-loop stage
+// (docs/discrepancy.md) takes finite differences in theta from the base model.
+#pragma once
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace repose::scenario {
+
+struct Effect {
+  std::string name;
+  std::string meaning;  // one line: what theta is
+  std::string range;    // the valid theta, as written in messages and the help text
+  bool (*valid)(double theta);
+  void (*apply)(nlohmann::json& run, double theta);
+};
+
+// Every known effect; adding an effect is adding an entry in effects.cpp.
+const std::vector<Effect>& effects();
+
+// The effect called `name`; otherwise an InputError for "--effect NAME" listing the known ones.
+const Effect& find_effect(const std::string& name);
+
+// theta from VALUE of "--effect NAME=VALUE": a finite number in the effect's range.
+double parse_effect_value(const std::string& name, const std::string& text);
+
+// Every effect known, in its range and given once; InputError naming "--effect NAME" otherwise.
+void check_effects(const std::vector<std::pair<std::string, double>>& list);
+
+// Checks `list`, then applies it in order to an assembled run file.
+void apply_effects(nlohmann::json& run, const std::vector<std::pair<std::string, double>>& list);
+
+// One line per effect for `repose prepare --help`.
+std::string effects_help();
+
+}  // namespace repose::scenario

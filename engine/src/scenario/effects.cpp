@@ -1,0 +1,203 @@
+// The candidate effects of `repose prepare --effect NAME=VALUE` (DESIGN.md §7, docs/scenarios.md).
+// Every effect must leave the assembled file byte for byte unchanged at theta = 0: values are
+// only written where they change (set_number), so a field the base file spells "0" is not
+// rewritten as "0.0", and a field the base file leaves out is not added.
+#include "repose/scenario/effects.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <set>
+
+#include <fmt/core.h>
+#include <Eigen/Dense>
+
+#include "repose/error.hpp"
+
+namespace repose::scenario {
+
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* kCommandLine = "command line";
+
+std::string field_of(const std::string& name) {
+  return "--effect " + name;
+}
+
+void set_number(json& node, double value) {
+  if (node.is_number() && node.get<double>() == value) return;
+  node = value;
+}
+
+// repose prepare gives every template the variety's material.
+std::string kernel_material(const json& run) {
+  return run.at("templates").at(0).at("material").get<std::string>();
+}
+
+// Pairs (kernel, m) with m another material: the walls and the floor.
+void scale_wall_interactions(json& run, const char* key, double factor) {
+  const std::string kernel = kernel_material(run);
+  for (auto& it : run.at("interactions")) {
+    const bool a = it.at("pair").at(0) == kernel, b = it.at("pair").at(1) == kernel;
+    // An absent rolling friction is 0 and stays 0; an absent static friction is for parse_run
+    // to report.
+    if (a != b && it.contains(key)) set_number(it[key], it[key].get<double>() * factor);
+  }
+}
+
+void size_std(json& run, double theta) {
+  // theta replaces a size distribution the variety may have enabled: it is the whole relative
+  // sd, not an addition to the variety's. For such a variety theta = 0 is not the base model
+  // but the single-size one (the project's varieties have it disabled, docs/scenarios.md).
+  json& scale = run.at("insertions").at(0).at("scale");
+  set_number(scale.at("std"), theta * scale.at("mean").get<double>());
+}
+
+void wall_static_friction(json& run, double theta) {
+  scale_wall_interactions(run, "static_friction", 1 + theta);
+}
+
+void wall_rolling_friction(json& run, double theta) {
+  scale_wall_interactions(run, "rolling_friction", 1 + theta);
+}
+
+void cohesion(json& run, double theta) {
+  const std::string kernel = kernel_material(run);
+  for (auto& it : run.at("interactions")) {
+    if (it.at("pair").at(0) != kernel || it.at("pair").at(1) != kernel) continue;
+    if (it.contains("cohesion_energy_density"))
+      set_number(it["cohesion_energy_density"], theta);
+    else if (theta != 0)  // absent means 0 to the engine
+      it["cohesion_energy_density"] = theta;
+  }
+}
+
+void rolling_model_epsd(json& run, double theta) {
+  if (theta == 1) run["rolling_model"] = "epsd";
+}
+
+// The long axis is that of the second moment of the sphere centres about their centroid (not
+// of the clump's inertia): it needs no volume integration and is what the stretch acts on.
+void stretch_template(json& t, double theta) {
+  json& spheres = t.at("spheres");
+  const size_t n = spheres.size();
+  std::vector<Eigen::Vector3d> p;
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const auto& s : spheres) {
+    p.emplace_back(s.at(0).get<double>(), s.at(1).get<double>(), s.at(2).get<double>());
+    c += p.back();
+  }
+  c /= static_cast<double>(n);
+  Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+  for (const auto& x : p) m += (x - c) * (x - c).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(m);
+  const Eigen::Vector3d lambda = eig.eigenvalues();  // ascending
+  if (lambda[2] <= 0) return;                        // all centres in one point: nothing to stretch
+  if (lambda[1] > (1 - 1e-6) * lambda[2])
+    throw InputError(kCommandLine, field_of("aspect_scale"),
+                     "template '" + t.at("name").get<std::string>() +
+                         "' has no single long axis (its centres' two largest second moments "
+                         "are equal)");
+  const Eigen::Vector3d axis = eig.eigenvectors().col(2);
+  const double along = 1 + theta, across = 1 / std::sqrt(1 + theta);
+  for (size_t k = 0; k < n; ++k) {
+    const Eigen::Vector3d d = p[k] - c;
+    const double s = axis.dot(d);
+    const Eigen::Vector3d q = c + along * s * axis + across * (d - s * axis);
+    for (int i = 0; i < 3; ++i) spheres[k][i] = q[i];
+  }
+  t["source"] = t.value("source", std::string()) +
+                fmt::format(
+                    "; sphere centres stretched by --effect aspect_scale={} about their centroid: "
+                    "x{} along the long axis of their second moment, x{:.6g} across, radii "
+                    "unchanged (volume_error is that of the unstretched fill)",
+                    theta, along, across);
+}
+
+void aspect_scale(json& run, double theta) {
+  if (theta == 0) return;  // the stretch would still round the centres
+  for (auto& t : run.at("templates")) stretch_template(t, theta);
+}
+
+void stiffness_scale(json& run, double theta) {
+  json& k = run.at("time").at("stiffness_scale");
+  set_number(k, k.get<double>() * std::pow(10.0, theta));
+}
+
+const std::vector<Effect> kEffects{
+    {"size_std", "relative sd of the kernel size factor (normal); replaces the variety's",
+     "0 <= theta < 1/3", [](double t) { return t >= 0 && t < 1.0 / 3; }, &size_std},
+    {"wall_static_friction", "kernel-wall and kernel-floor static friction x (1 + theta)",
+     "theta > -1", [](double t) { return t > -1; }, &wall_static_friction},
+    {"wall_rolling_friction", "kernel-wall and kernel-floor rolling friction x (1 + theta)",
+     "theta > -1", [](double t) { return t > -1; }, &wall_rolling_friction},
+    {"cohesion", "kernel-kernel cohesion energy density k_c, J/m^3 (linear cohesion)", "theta >= 0",
+     [](double t) { return t >= 0; }, &cohesion},
+    {"rolling_model_epsd", "1: rolling model 'epsd' (elastic-plastic spring-dashpot, type C)",
+     "theta = 0 or 1", [](double t) { return t == 0 || t == 1; }, &rolling_model_epsd},
+    {"aspect_scale", "sphere centres x(1+theta) along the long axis, x(1+theta)^-1/2 across",
+     "theta > -0.5", [](double t) { return t > -0.5; }, &aspect_scale},
+    {"stiffness_scale", "time.stiffness_scale x 10^theta (-1: ten times softer)",
+     "-3 <= theta <= 1", [](double t) { return t >= -3 && t <= 1; }, &stiffness_scale},
+};
+
+std::string known_names() {
+  std::string s;
+  for (const auto& e : kEffects) s += (s.empty() ? "" : ", ") + e.name;
+  return s;
+}
+
+void check_range(const Effect& e, double theta) {
+  if (!std::isfinite(theta) || !e.valid(theta))
+    throw InputError(
+        kCommandLine, field_of(e.name),
+        fmt::format("theta = {} is out of range: {} needs {}", theta, e.name, e.range));
+}
+
+}  // namespace
+
+const std::vector<Effect>& effects() {
+  return kEffects;
+}
+
+const Effect& find_effect(const std::string& name) {
+  for (const auto& e : kEffects)
+    if (e.name == name) return e;
+  throw InputError(kCommandLine, field_of(name),
+                   "unknown effect '" + name + "' (known: " + known_names() + ")");
+}
+
+double parse_effect_value(const std::string& name, const std::string& text) {
+  const Effect& e = find_effect(name);
+  double v = 0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(v))
+    throw InputError(kCommandLine, field_of(name),
+                     "'" + text + "' is not a finite number: " + name + " needs " + e.range);
+  check_range(e, v);
+  return v;
+}
+
+void check_effects(const std::vector<std::pair<std::string, double>>& list) {
+  std::set<std::string> seen;
+  for (const auto& [name, theta] : list) {
+    check_range(find_effect(name), theta);
+    if (!seen.insert(name).second)
+      throw InputError(kCommandLine, field_of(name), "given more than once");
+  }
+}
+
+void apply_effects(json& run, const std::vector<std::pair<std::string, double>>& list) {
+  check_effects(list);
+  for (const auto& [name, theta] : list) find_effect(name).apply(run, theta == 0 ? 0.0 : theta);
+}
+
+std::string effects_help() {
+  std::string s;
+  for (const auto& e : kEffects)
+    s += fmt::format("  {:<22} {}\n  {:<22} ({}, base model: 0)\n", e.name, e.meaning, "", e.range);
+  return s;
+}
+
+}  // namespace repose::scenario
