@@ -112,10 +112,15 @@ TEST_CASE("an empty slice, a flat bed or a single layer gives an error, not an a
   CHECK_THROWS_AS(measure_state(level_box, nullptr, box_config()), MeasurementError);
   CHECK_THROWS_WITH(measure_state(level_box, nullptr, box_config()), Catch::Contains("no flank"));
 
-  // One layer of spheres on the floor: lower than two kernel sizes.
+  // One layer of spheres on the floor (here a "kernel" is one sphere, so the layer is one kernel
+  // size high): refused by default for having no flank, and as a flat bed when the heap must be
+  // two kernel sizes high.
   const auto layer =
       synthetic::as_state(synthetic::rough_flat_bed(0.008, -0.1, 0.1, -0.1, 0.1, 0, 3));
-  CHECK_THROWS_WITH(measure_state(layer, nullptr, cylinder_config()), Catch::Contains("flat bed"));
+  CHECK_THROWS_AS(measure_state(layer, nullptr, cylinder_config()), MeasurementError);
+  auto two_kernels = cylinder_config();
+  two_kernels.min_heap_kernels = 2;
+  CHECK_THROWS_WITH(measure_state(layer, nullptr, two_kernels), Catch::Contains("flat bed"));
 }
 
 TEST_CASE("a slope that cannot be told from flat is refused", "[measure]") {

@@ -21,7 +21,10 @@ struct MeasureConfig {
   double bin_width = 0.002;
   double band_low = 0.25, band_high = 0.75;  // fit_band
   double smoothing = 0.008;
-  double min_heap_kernels = 2;  // a heap lower than this many kernel sizes is a flat bed
+  // A heap lower than this many kernel sizes is a flat bed. One, not two: full-scale cylinder heaps
+  // at mu_s 0.1 are 21-25 mm high, 1.9-2.2 kernel sizes, with flanks of 6-19 bins (a single layer
+  // of kernels lying flat is about half a kernel size).
+  double min_heap_kernels = 1;
   int min_points = 6;
   double band_limit_low = 0.10, band_limit_high = 0.90;  // fit_band_limit
   double band_step = 0.05;                               // fit_band_step
