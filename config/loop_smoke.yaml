@@ -1,8 +1,14 @@
 # The loop test (tests/workflow/test_loop.sh), merged over config/smoke.yaml: enough replicates
 # that the residual's variances have a few degrees of freedom (with 2 a side, an sd has one and
-# the chi-square test is badly anti-conservative).
+# the chi-square test is badly anti-conservative), and steps large enough to stand out of the
+# smoke scale's noise (a tiny heap's angle scatters ~3.5 deg between seeds).
 verify:
   replicates: 3
 loop:
   pairs: 2
   after_replicates: 3
+  steps: {static_friction: 0.15, rolling_friction: 0.03}
+  candidates:
+    - {effect: aspect_scale, step: 0.2}
+    - {effect: size_std, step: 0.15}
+    - {effect: cohesion, step: 20000.0}

@@ -35,9 +35,9 @@ loop:
   alpha: 0.05
   pairs: 3              # common-seed pairs per container (the first verification replicates)
   after_replicates: 5   # runs per container of the recalibrated model
-  steps:                # finite-difference steps of the calibration parameters
-    static_friction: 0.05
-    rolling_friction: 0.01
+  steps:                # finite-difference steps of the calibration parameters, large enough
+    static_friction: 0.1  # to stand out of the replicate noise (~2-3 deg a run at full scale)
+    rolling_friction: 0.02
   candidates:           # effect and plausible step of its theta (repose prepare --effect); a
                         # list, so that a config merged over this one replaces it whole
     - {effect: size_std, step: 0.1}                # relative sd of the kernel size

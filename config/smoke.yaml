@@ -21,10 +21,3 @@ prepare:
       - insertions.0.count=400
     aluminium_cylinder:
       - insertions.0.count=450
-loop:
-  pairs: 2
-  after_replicates: 2
-  candidates:           # fewer than the paper's, so the smoke loop stays a few minutes
-    - {effect: cohesion, step: 20000.0}
-    - {effect: wall_static_friction, step: 0.5}
-    - {effect: size_std, step: 0.1}

@@ -1,15 +1,15 @@
 # The full-scale proof of the loop: synthetic measured data for Longdan No. 5's model with a
-# hidden effect, merged over config/paper.yaml. Make the data, then calibrate a case as a variety
+# hidden effect, merged over config/paper.yaml (case names say nothing of what made them). Make the data, then calibrate a case as a variety
 # (its report's "Closing the loop" section shows the outcome):
 #   /usr/bin/snakemake synthetic_data --cores 2 --configfile config/synthetic_paper.yaml
-#   /usr/bin/snakemake --cores 2 --config varieties_dir=results/synthetic/varieties variety=longdan5_hidden_cohesion
+#   /usr/bin/snakemake --cores 2 --config varieties_dir=results/synthetic/varieties variety=longdan5_synthetic_a
 # Cost: 10 runs per case to make the data, then a full calibration (about 130 runs of 70-100 s of
 # one core) and the loop (2 + 7 parameters x 2 containers x 3 pairs + 10 runs) per case.
 synthetic:
   cases:
-    - {name: longdan5_hidden_cohesion, effect: cohesion, theta: 40000.0, static_friction: 0.3, rolling_friction: 0.05, replicates: 5}
-    - {name: longdan5_hidden_wall_friction, effect: wall_static_friction, theta: 1.0, static_friction: 0.3, rolling_friction: 0.05, replicates: 5}
-    - {name: longdan5_no_effect, effect: none, static_friction: 0.3, rolling_friction: 0.05, replicates: 5}
+    - {name: longdan5_synthetic_a, effect: aspect_scale, theta: 0.3, static_friction: 0.3, rolling_friction: 0.05, replicates: 5}
+    - {name: longdan5_synthetic_b, effect: size_std, theta: 0.25, static_friction: 0.3, rolling_friction: 0.05, replicates: 5}
+    - {name: longdan5_synthetic_c, effect: none, static_friction: 0.3, rolling_friction: 0.05, replicates: 5}
   observables:
     acrylic_box: [angle, fill_height, heap_height, discharged_fraction]
     aluminium_cylinder: [angle, fill_height, heap_height, heap_base_radius]

@@ -26,13 +26,13 @@ fi
 pass "synthetic data for 3 cases in $(( $(date +%s) - start )) s"
 
 # The variety folders say nothing about what made them.
-if grep -rqiE "cohesion|wall_static|hidden|theta" "$SYN/varieties" --include=*.json --include=*.csv; then
-  fail "sealed" "a synthetic variety folder mentions the effect: $(grep -rliE 'cohesion|wall_static|hidden|theta' "$SYN/varieties")"
+if grep -rqiE "aspect|size_std|cohesion|effect|theta" "$SYN/varieties" --include=*.json --include=*.csv; then
+  fail "sealed" "a synthetic variety folder mentions the effect: $(grep -rliE 'aspect|size_std|cohesion|effect|theta' "$SYN/varieties")"
 else
   pass "the synthetic variety folders declare no effect"
 fi
 
-for case in tiny_hidden_cohesion tiny_hidden_wall_friction tiny_no_effect; do
+for case in tiny_synthetic_a tiny_synthetic_b tiny_synthetic_c; do
   start=$(date +%s)
   if ! loop_smk all --config varieties_dir="$SYN/varieties" variety="$case" > "$WORK/loop-$case.log" 2>&1; then
     fail "$case" "pipeline failed: $(grep -i error "$WORK/loop-$case.log" | tail -3)"; continue
@@ -60,7 +60,7 @@ PY
 done 2>&1 | tee "$WORK/loop-verdicts.log"
 FAILED=$((FAILED + $(grep -c '^FAIL' "$WORK/loop-verdicts.log")))
 # The report carries the loop section and its figure.
-html=$LOOP_RESULTS/tiny_hidden_cohesion/report/index.html
+html=$LOOP_RESULTS/tiny_synthetic_a/report/index.html
 if [ -s "$html" ] && grep -q 'id="loop"' "$html" && grep -q 'fig-loop_residuals' "$html"; then
   pass "report has the loop section and figure"
 else
