@@ -21,3 +21,6 @@ prepare:
       - insertions.0.count=400
     aluminium_cylinder:
       - insertions.0.count=450
+loop:
+  pairs: 2              # no more than verify.replicates
+  after_replicates: 2

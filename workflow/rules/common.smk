@@ -107,6 +107,11 @@ def container_file(name):
     return os.path.join(config["containers_dir"], f"{name}.json")
 
 
+# repose prepare's default: CONTAINERS_DIR/../engine_defaults.json (data/engine_defaults.json)
+ENGINE_DEFAULTS = os.path.join(os.path.dirname(os.path.normpath(config["containers_dir"])),
+                               "engine_defaults.json")
+
+
 def sha256_of(path):
     h = hashlib.sha256()
     with open(path, "rb") as f:

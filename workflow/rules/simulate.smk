@@ -17,6 +17,8 @@ rule prepare:
         variety=VARIETY_FILES,
         materials=config["materials"],
         container_config=lambda wc: container_file(point(wc)["container"]),
+        # Time step, stiffness scale, rolling model: a change there must re-run the simulations.
+        engine_defaults=ENGINE_DEFAULTS,
         engine=ancient(ENGINE),
     output:
         run=f"{R}/{{stage}}/{{run_id}}/run.json",

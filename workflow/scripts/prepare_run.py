@@ -7,7 +7,7 @@ from provenance import Job  # noqa: E402
 job = Job(snakemake)
 p, i = snakemake.params, snakemake.input
 cmd = [p.engine, "prepare", "--variety", p.variety_dir, "--container", i.container_config,
-       "--materials", i.materials,
+       "--materials", i.materials, "--engine", i.engine_defaults,
        "--static-friction", repr(p.static_friction), "--rolling-friction", repr(p.rolling_friction),
        "--seed", str(p.seed), "--out", snakemake.output.run]
 for e in p.effects:
