@@ -16,6 +16,8 @@ rule synthetic_data:
         answers=[f"{SYN_DIR}/answers/{c}.json" for c in SYNTHETIC_CASES],
 
 
+# Everything written into the variety folder is made without knowing the effect: its params (which
+# the manifests beside those files record) hold the case's name, the noise and the run ids only.
 rule synthetic_variety:
     input:
         variety=VARIETY_FILES,
@@ -24,11 +26,10 @@ rule synthetic_variety:
     output:
         measured=f"{SYN_DIR}/varieties/{{case}}/measured.csv",
         measured_m=m(f"{SYN_DIR}/varieties/{{case}}/measured.csv"),
-        answer=f"{SYN_DIR}/answers/{{case}}.json",
-        answer_m=m(f"{SYN_DIR}/answers/{{case}}.json"),
     params:
-        case=lambda wc: SYNTHETIC_CASES[wc.case],
-        points=lambda wc: synthetic_points(wc.case),
+        case=lambda wc: wc.case,
+        runs=lambda wc: [{k: p[k] for k in ("run_id", "container", "replicate")}
+                         for p in synthetic_points(wc.case)],
         base_variety_dir=VARIETY_DIR,
         observables=lambda wc: config["synthetic"]["observables"],
         noise=lambda wc: config["synthetic"]["noise"],
@@ -40,3 +41,24 @@ rule synthetic_variety:
         **res("synthetic"),
     script:
         "../scripts/make_synthetic_variety.py"
+
+
+rule synthetic_answer:
+    input:
+        measured=f"{SYN_DIR}/varieties/{{case}}/measured.csv",
+    output:
+        answer=f"{SYN_DIR}/answers/{{case}}.json",
+        answer_m=m(f"{SYN_DIR}/answers/{{case}}.json"),
+    params:
+        case=lambda wc: SYNTHETIC_CASES[wc.case],
+        runs=lambda wc: [p["run_id"] for p in synthetic_points(wc.case)],
+        base_variety_dir=VARIETY_DIR,
+        noise=lambda wc: config["synthetic"]["noise"],
+    log:
+        f"{R}/logs/synthetic/{{case}}.answer.log",
+    benchmark:
+        f"{R}/benchmarks/synthetic/{{case}}.answer.tsv"
+    resources:
+        **res("synthetic"),
+    script:
+        "../scripts/write_synthetic_answer.py"

@@ -1,14 +1,14 @@
-"""Rule synthetic_variety: one synthetic case's variety folder and its sealed answer.
+"""Rule synthetic_variety: one synthetic case's variety folder (its answer: write_synthetic_answer).
 
 measured.csv: for each container and replicate run, the observables of config
 synthetic.observables with Gaussian measurement noise of sd synthetic.noise[observable] added
 (an angle of repose read by protractor scatters by about 1 deg, Table 2). The noise is drawn
 from a generator seeded by the case's name, so the data are reproducible. The folder holds the
 base variety's files with the name changed and a description that says only that the data are
-synthetic; the effect, its strength and the true mu_s, mu_r are in the answer file alone."""
+synthetic; the effect, its strength and the true mu_s, mu_r are in the answer file alone, and
+this script is not told them."""
 import csv
 import hashlib
-import io
 import json
 import os
 import random
@@ -22,10 +22,10 @@ job = Job(snakemake)
 p = snakemake.params
 case = p.case
 out_dir = os.path.dirname(snakemake.output.measured)
-rng = random.Random(int.from_bytes(hashlib.sha256(case["name"].encode()).digest()[:8], "big"))
+rng = random.Random(int.from_bytes(hashlib.sha256(case.encode()).digest()[:8], "big"))
 
 rows = []
-for point, path in zip(p.points, snakemake.input.measurements):
+for point, path in zip(p.runs, snakemake.input.measurements):
     if f"/{point['run_id']}/" not in path:
         sys.exit(f"synthetic: run {point['run_id']} and file {path} disagree")
     with open(path) as f:
@@ -46,7 +46,7 @@ for name in sorted(os.listdir(base)):
         shutil.copyfileobj(g, f)
 with open(os.path.join(base, "variety.json")) as f:
     variety = json.load(f)
-variety["name"] = case["name"]
+variety["name"] = case
 variety["description"] = (f"Synthetic measured data for testing the closing-the-loop stage, made "
                           f"by the workflow (rule synthetic_variety) from the model of variety "
                           f"'{os.path.basename(base)}'.")
@@ -56,12 +56,7 @@ with atomic_output(snakemake.output.measured) as f:
     w = csv.writer(f, lineterminator="\n")
     w.writerow(["container", "observable", "replicate", "value", "unit"])
     w.writerows(sorted(rows, key=lambda r: (r[0], r[1], r[2])))
-write_json(snakemake.output.answer, {
-    "case": case["name"], "effect": case["effect"], "theta": case.get("theta", 0.0),
-    "static_friction": case["static_friction"], "rolling_friction": case["rolling_friction"],
-    "replicates": case["replicates"], "noise": dict(p.noise), "base_variety": base,
-    "runs": [q["run_id"] for q in p.points]})
-job.log(f"case {case['name']}: {len(rows)} measured values from {len(p.points)} runs")
+job.log(f"case {case}: {len(rows)} measured values from {len(p.runs)} runs")
 job.finish(side_files=[os.path.join(out_dir, n) for n in sorted(os.listdir(out_dir))
                        if n != "measured.csv" and not n.endswith(".manifest.json")
                        and not n.startswith(".")])
