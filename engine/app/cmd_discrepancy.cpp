@@ -13,6 +13,7 @@
 #include "repose/analysis/fit_json.hpp"
 #include "repose/atomic_file.hpp"
 #include "repose/discrepancy/report.hpp"
+#include "repose/discrepancy/surface_sensitivity.hpp"
 #include "repose/error.hpp"
 #include "repose/version.hpp"
 
@@ -24,7 +25,7 @@ using nlohmann::json;
 constexpr const char* kUsage =
     R"(usage: repose discrepancy --measured measured.csv --verification verify.csv --out discrepancy.json
                           [--sensitivity sens.csv] [--fit CONTAINER=fit.json]... [--root x1,x2]
-                          [--alpha 0.05] [--calibrated K]
+                          [--fit-sensitivity D1,D2] [--alpha 0.05] [--calibrated K]
 
 Residual (measured mean - verification mean) on every observable both files have, with its
 noise; chi^2 against noise; with --sensitivity (common-seed finite differences: rows
@@ -32,57 +33,99 @@ noise; chi^2 against noise; with --sensitivity (common-seed finite differences: 
 residual is projected away from what the calibration parameters can absorb, each candidate is
 scored, the identifiable ones refitted, and the decision rule says which effect, if any, to
 add. With --fit and --root the verification error of each fitted observable is split into
-surrogate error and the rest. --calibrated K (without --sensitivity): the root was solved for K
+surrogate error and the rest. --fit-sensitivity D1,D2 (needs --root and a --fit for every
+observable of the residual): the sensitivities to the calibration parameters are the fitted
+surfaces' gradients at the root times steps D1, D2, and --sensitivity, if given, holds only
+the candidates' rows. --calibrated K (without --sensitivity): the root was solved for K
 of these observables, so the residual has n - K degrees of freedom (untestable at <= 0).
 See docs/discrepancy.md.
 )";
 
 using repose::app::read_json_file;
 
-Eigen::Vector2d parse_root(const std::string& text) {
+Eigen::Vector2d parse_pair(const std::string& text, const std::string& option) {
   const auto comma = text.find(',');
   if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos) {
-    throw repose::InputError("command line", "--root", "expected x1,x2, got '" + text + "'");
+    throw repose::InputError("command line", option, "expected two numbers a,b, got '" + text + "'");
   }
-  return {repose::app::parse_number(text.substr(0, comma), "--root"),
-          repose::app::parse_number(text.substr(comma + 1), "--root")};
+  return {repose::app::parse_number(text.substr(0, comma), option),
+          repose::app::parse_number(text.substr(comma + 1), option)};
 }
 
-std::vector<ErrorSplit> error_splits(const std::vector<std::string>& fit_args,
-                                     const std::optional<std::string>& root_text,
-                                     const ResidualSet& residuals) {
-  std::vector<ErrorSplit> splits;
-  if (fit_args.empty()) {
-    if (root_text) throw repose::InputError("command line", "--root", "needs at least one --fit");
-    return splits;
-  }
-  if (!root_text) throw repose::InputError("command line", "--root", "required with --fit");
-  const Eigen::Vector2d root = parse_root(*root_text);
+// The --fit surfaces, keyed by container and the fit's response (its observable).
+std::vector<ObservableSurface> read_surfaces(const std::vector<std::string>& fit_args) {
+  std::vector<ObservableSurface> surfaces;
   for (const auto& f : fit_args) {
     const auto [container, path] = repose::app::split_assignment(f, "--fit");
     const json doc = read_json_file(path);
-    const auto surface = repose::analysis::surface_from_fit_json(doc, path);
     const std::string observable = doc.contains("response") && doc["response"].is_string()
                                        ? doc["response"].get<std::string>()
                                        : "angle";
+    surfaces.push_back({{container, observable},
+                        repose::analysis::surface_from_fit_json(doc, path),
+                        path});
+  }
+  return surfaces;
+}
+
+std::vector<ErrorSplit> error_splits(const std::vector<ObservableSurface>& surfaces,
+                                     const Eigen::Vector2d& root, const ResidualSet& residuals) {
+  std::vector<ErrorSplit> splits;
+  for (const auto& s : surfaces) {
     const ObservableResidual* match = nullptr;
-    for (const auto& r : residuals.rows) {
-      if (r.key.container == container && r.key.observable == observable) match = &r;
-    }
+    for (const auto& r : residuals.rows) match = r.key == s.key ? &r : match;
     if (!match) {
-      throw repose::InputError(path, "response",
+      throw repose::InputError(s.source, "response",
                                fmt::format("container '{}', observable '{}' has no residual (not "
                                            "in both the measured data and the verification)",
-                                           container, observable));
+                                           s.key.container, s.key.observable));
     }
-    splits.push_back(split_error(*match, surface, root));
+    splits.push_back(split_error(*match, s.surface, root));
   }
   return splits;
 }
 
+// The sensitivities: calibration columns from the runs' static_friction and rolling_friction
+// rows, or, with --fit-sensitivity, from the surfaces; candidates from the runs' other rows.
+std::optional<SensitivitySplit> sensitivities(const std::optional<std::string>& runs_path,
+                                              const std::optional<Eigen::Vector2d>& fit_steps,
+                                              const std::vector<ObservableSurface>& surfaces,
+                                              const Eigen::Vector2d& root,
+                                              const ResidualSet& residuals) {
+  std::vector<ObservableKey> keys;
+  for (const auto& r : residuals.rows) keys.push_back(r.key);
+  std::vector<Sensitivity> from_runs;
+  if (runs_path) {
+    from_runs = finite_difference_sensitivities(
+        sensitivity_runs(repose::analysis::CsvTable::read(*runs_path)), keys);
+  }
+  if (!fit_steps) {
+    if (!runs_path) return std::nullopt;
+    return split_calibration(from_runs, kCalibrationParameters, *runs_path);
+  }
+  SensitivitySplit split;
+  split.calibration = surface_sensitivities(keys, surfaces, root, *fit_steps,
+                                            kCalibrationParameters, "--fit");
+  for (auto& s : from_runs) {
+    for (const auto& name : kCalibrationParameters) {
+      if (s.parameter == name) {
+        throw repose::InputError(*runs_path, "parameter",
+                                 fmt::format("rows for calibration parameter '{}': with "
+                                             "--fit-sensitivity its sensitivity comes from the "
+                                             "fitted surfaces, not from runs",
+                                             name));
+      }
+    }
+    split.candidates.push_back(std::move(s));
+  }
+  return split;
+}
+
 int run_discrepancy(const std::vector<std::string>& args) {
   const repose::app::Options opts(
-      args, {"measured", "verification", "sensitivity", "root", "alpha", "calibrated", "out"},
+      args,
+      {"measured", "verification", "sensitivity", "root", "fit-sensitivity", "alpha", "calibrated",
+       "out"},
       {"fit"});
   if (opts.help()) {
     fmt::print("{}", kUsage);
@@ -96,10 +139,10 @@ int run_discrepancy(const std::vector<std::string>& args) {
   const double calibrated = opts.number_or("calibrated", 0);
   if (calibrated < 0 || calibrated != std::floor(calibrated))
     throw repose::InputError("command line", "--calibrated", "must be an integer >= 0");
-  if (calibrated > 0 && opts.get("sensitivity"))
+  if (calibrated > 0 && (opts.get("sensitivity") || opts.get("fit-sensitivity")))
     throw repose::InputError("command line", "--calibrated",
-                             "only without --sensitivity: with it the calibration parameters are "
-                             "its static_friction and rolling_friction rows");
+                             "only without --sensitivity and --fit-sensitivity: with them the "
+                             "calibration parameters are refitted");
   options.calibrated_without_sensitivity = static_cast<int>(calibrated);
   if (!(options.alpha > 0 && options.alpha < 1)) {
     throw repose::InputError("command line", "--alpha", "must lie strictly between 0 and 1");
@@ -109,18 +152,27 @@ int run_discrepancy(const std::vector<std::string>& args) {
   const auto verification = verification_runs(repose::analysis::CsvTable::read(verification_path));
   ResidualSet residuals = assemble_residuals(measured, verification);
 
-  std::optional<SensitivitySplit> sensitivities;
-  const auto sens_path = opts.get("sensitivity");
-  if (sens_path) {
-    std::vector<ObservableKey> keys;
-    for (const auto& r : residuals.rows) keys.push_back(r.key);
-    const auto runs = sensitivity_runs(repose::analysis::CsvTable::read(*sens_path));
-    sensitivities = split_calibration(finite_difference_sensitivities(runs, keys),
-                                      kCalibrationParameters, *sens_path);
+  const auto surfaces = read_surfaces(opts.all("fit"));
+  const auto root_text = opts.get("root");
+  if (!surfaces.empty() && !root_text)
+    throw repose::InputError("command line", "--root", "required with --fit");
+  if (surfaces.empty() && root_text)
+    throw repose::InputError("command line", "--root", "needs at least one --fit");
+  std::optional<Eigen::Vector2d> fit_steps;
+  if (const auto text = opts.get("fit-sensitivity")) {
+    if (surfaces.empty())
+      throw repose::InputError("command line", "--fit-sensitivity", "needs --fit and --root");
+    fit_steps = parse_pair(*text, "--fit-sensitivity");
+    if (!((*fit_steps)[0] > 0 && (*fit_steps)[1] > 0))
+      throw repose::InputError("command line", "--fit-sensitivity", "steps must be > 0");
   }
-  auto splits = error_splits(opts.all("fit"), opts.get("root"), residuals);
-  DiscrepancyReport report =
-      analyse(std::move(residuals), std::move(sensitivities), sens_path.value_or(""), options);
+  const Eigen::Vector2d root =
+      root_text ? parse_pair(*root_text, "--root") : Eigen::Vector2d::Zero();
+  const auto sens_path = opts.get("sensitivity");
+  auto split = sensitivities(sens_path, fit_steps, surfaces, root, residuals);
+  auto splits = error_splits(surfaces, root, residuals);
+  DiscrepancyReport report = analyse(std::move(residuals), std::move(split),
+                                     sens_path.value_or("--fit-sensitivity"), options);
   report.error_splits = std::move(splits);
 
   json doc = to_json(report);
@@ -128,7 +180,10 @@ int run_discrepancy(const std::vector<std::string>& args) {
                    {"verification", verification_path},
                    {"sensitivity", sens_path ? json(*sens_path) : json(nullptr)},
                    {"fits", opts.all("fit")},
-                   {"root", opts.get("root") ? json(*opts.get("root")) : json(nullptr)},
+                   {"root", root_text ? json(*root_text) : json(nullptr)},
+                   {"fit_sensitivity", opts.get("fit-sensitivity")
+                                           ? json(*opts.get("fit-sensitivity"))
+                                           : json(nullptr)},
                    {"alpha", options.alpha}};
   doc["engine_version"] = repose::engine_version();
   repose::write_text_atomically(out, doc.dump(2) + "\n");

@@ -36,6 +36,7 @@ json sensitivity_json(const Sensitivity& s, const ResidualSet& set) {
   json pairs = json::array();
   for (Eigen::Index i = 0; i < s.pairs.size(); ++i) pairs.push_back(s.pairs[i]);
   return {{"parameter", s.parameter},
+          {"method", s.method},
           {"delta", s.delta},
           {"change", vector_json(s.change)},
           {"change_se", vector_json(s.standard_error)},

@@ -16,6 +16,8 @@
 namespace repose::discrepancy {
 
 inline constexpr const char* kBaseParameter = "base";
+inline constexpr const char* kFiniteDifferenceMethod = "common-seed finite differences";
+inline constexpr const char* kSurfaceMethod = "gradient of the fitted surface";
 
 struct Sensitivity {
   std::string parameter;
@@ -23,6 +25,7 @@ struct Sensitivity {
   Eigen::VectorXd change;  // per observable, in the residual's order
   Eigen::VectorXd standard_error;
   Eigen::VectorXi pairs;
+  std::string method = kFiniteDifferenceMethod;
 
   // A component is unresolved when |change| < 2 SE: the finite difference cannot tell it from
   // zero at about 95 % (with 1 SE a truly zero sensitivity would pass as resolved one time in
