@@ -1,4 +1,5 @@
 // repose solve: every (x1, x2) at which two fitted surfaces equal their containers' targets.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -58,7 +59,8 @@ json matrix_json(const std::optional<Eigen::Matrix2d>& m) {
 }
 
 json root_json(const RootGroup& g) {
-  json j = {{"x1", g.x[0]},
+  json j = {{"kind", g.exact ? "root" : "closest admissible point"},
+            {"x1", g.x[0]},
             {"x2", g.x[1]},
             {"residual", {g.residual[0], g.residual[1]}},
             {"admissible", g.admissible},
@@ -181,7 +183,13 @@ int run_solve(const std::vector<std::string>& args) {
   const auto& a = inputs[0];
   const auto& b = inputs[1];
   const auto resultant = x2_resultant(a.surface, a.target.mean, b.surface, b.target.mean);
-  const auto roots = solve_surface_pair(a.surface, a.target, b.surface, b.target, options);
+  auto roots = solve_surface_pair(a.surface, a.target, b.surface, b.target, options);
+  const bool none_admissible =
+      std::none_of(roots.begin(), roots.end(), [](const RootGroup& r) { return r.admissible; });
+  if (none_admissible) {
+    if (auto closest = closest_admissible_point(a.surface, a.target, b.surface, b.target, options))
+      roots.push_back(*closest);
+  }
 
   json targets = json::array(), root_list = json::array();
   for (const auto& in : inputs) {
@@ -216,7 +224,8 @@ int run_solve(const std::vector<std::string>& args) {
   fmt::print("{} real root group(s) for {} = {:.4g}, {} = {:.4g}\n", roots.size(), a.container,
              a.target.mean, b.container, b.target.mean);
   for (const auto& r : roots) {
-    fmt::print("  x1 = {:.4f}  x2 = {:.4f}  {}{}  cond = {:.3g}\n", r.x[0], r.x[1],
+    fmt::print("  x1 = {:.4f}  x2 = {:.4f}  {}{}{}  cond = {:.3g}\n", r.x[0], r.x[1],
+               r.exact ? "" : "closest admissible point (no admissible root), ",
                r.admissible ? "admissible" : "not admissible",
                r.inside_design_box ? ", inside design box" : "", r.condition_number);
   }

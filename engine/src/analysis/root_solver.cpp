@@ -184,4 +184,58 @@ std::vector<RootGroup> solve_surface_pair(const QuadraticSurface& f1, const Targ
   return groups;
 }
 
+std::optional<RootGroup> closest_admissible_point(const QuadraticSurface& f1, const Target& t1,
+                                                  const QuadraticSurface& f2, const Target& t2,
+                                                  const SolveOptions& options) {
+  const auto& box = options.design_box;
+  const auto& adm = options.admissible;
+  double lo1 = std::max(box.x1_min, adm.x1_lower), hi1 = std::min(box.x1_max, adm.x1_upper);
+  const double lo2 = std::max(box.x2_min, adm.x2_lower), hi2 = box.x2_max;
+  if (!(lo1 < hi1) || !(lo2 <= hi2)) return std::nullopt;
+  // The x1 bounds of the admissible region are exclusive: stay a hair inside them.
+  const double inset = 1e-9 * (hi1 - lo1);
+  if (lo1 == adm.x1_lower) lo1 += inset;
+  if (hi1 == adm.x1_upper) hi1 -= inset;
+  const auto scale = [](const QuadraticSurface& f, const Target& t, const Eigen::Vector2d& x) {
+    const double v = f.prediction_variance(x[0], x[1]).value_or(0.0) + t.sd * t.sd / t.n;
+    return v > 0 ? std::sqrt(v) : 1.0;
+  };
+  const auto misfit = [&](const Eigen::Vector2d& x) {
+    const Eigen::Vector2d r = residual_at(f1, t1.mean, f2, t2.mean, x);
+    return std::pow(r[0] / scale(f1, t1, x), 2) + std::pow(r[1] / scale(f2, t2, x), 2);
+  };
+  constexpr int kCells = 100;
+  Eigen::Vector2d best(lo1, lo2), lo(lo1, lo2), hi(hi1, hi2);
+  double best_misfit = std::numeric_limits<double>::infinity();
+  for (int pass = 0; pass < 6; ++pass) {
+    const Eigen::Vector2d step = (hi - lo) / kCells;
+    for (int i = 0; i <= kCells; ++i) {
+      for (int j = 0; j <= kCells; ++j) {
+        // Clamped: lo + kCells * step may round past hi, out of the region.
+        const Eigen::Vector2d x =
+            Eigen::Vector2d(lo[0] + i * step[0], lo[1] + j * step[1]).cwiseMin(hi);
+        const double v = misfit(x);
+        if (v < best_misfit) {
+          best_misfit = v;
+          best = x;
+        }
+      }
+    }
+    // Refine over the two cells either side of the best point, inside the region.
+    lo = (best - 2 * step).cwiseMax(Eigen::Vector2d(lo1, lo2));
+    hi = (best + 2 * step).cwiseMin(Eigen::Vector2d(hi1, hi2));
+  }
+  RootGroup g;
+  g.exact = false;
+  g.x = best;
+  g.residual = residual_at(f1, t1.mean, f2, t2.mean, best);
+  g.jacobian = jacobian_at(f1, f2, best);
+  const Eigen::Vector2d sv = Eigen::JacobiSVD<Eigen::Matrix2d>(g.jacobian).singularValues();
+  g.condition_number = sv[1] > 0 ? sv[0] / sv[1] : std::numeric_limits<double>::infinity();
+  g.admissible = is_admissible(best, adm);
+  g.inside_design_box = is_inside(best, box);
+  add_uncertainty(g, f1, t1, f2, t2);
+  return g;
+}
+
 }  // namespace repose::analysis

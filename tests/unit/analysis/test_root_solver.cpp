@@ -182,3 +182,42 @@ TEST_CASE("Tangent circles: a singular root, then two ill-conditioned ones", "[a
   // Apart by 1e-6: no real intersection.
   CHECK(solve_surface_pair(left, {1.0, 0, 1}, right, {1.0 - 1e-6, 0, 1}).empty());
 }
+
+TEST_CASE("No admissible root: the closest admissible point, on the bounds", "[analysis][roots]") {
+  // f1 = x1, f2 = x1 + x2 with targets 0.6, 0.65: the only root (0.6, 0.05) has x1 >= 0.5.
+  // Inside x1 < 0.5, x2 <= 0.09 (unit scales: no covariance, sd 0) the sum of squares
+  // (x1 - 0.6)^2 + (x1 + x2 - 0.65)^2 falls towards both bounds, so the answer is their corner.
+  const auto f1 = surface(0, 1, 0, 0, 0, 0), f2 = surface(0, 1, 1, 0, 0, 0);
+  const Target t1{0.6, 0.0, 1}, t2{0.65, 0.0, 1};
+  const auto roots = solve_surface_pair(f1, t1, f2, t2);
+  REQUIRE(roots.size() == 1);
+  CHECK_FALSE(roots[0].admissible);
+  const auto g = closest_admissible_point(f1, t1, f2, t2);
+  REQUIRE(g);
+  CHECK_FALSE(g->exact);
+  CHECK(g->admissible);
+  CHECK(g->inside_design_box);
+  CHECK(g->x[0] == Approx(0.5).margin(1e-6));
+  CHECK(g->x[0] < 0.5);  // the admissible bound is exclusive
+  CHECK(g->x[1] == Approx(0.09).margin(1e-9));
+  CHECK(g->residual[0] == Approx(-0.1).margin(1e-6));
+  CHECK(g->residual[1] == Approx(-0.06).margin(1e-6));
+}
+
+TEST_CASE("Closest admissible point: an interior minimum, weighted by the targets' spread",
+          "[analysis][roots]") {
+  // f1 = x1 + 10 x2, f2 = x1 - 10 x2: the targets (1.2, -0.2) meet only at x1 = 0.5.
+  // With sd_1^2 / n = 4 sd_2^2 / n the misfit (x1 + 10 x2 - 1.2)^2 / 4 + (x1 - 10 x2 + 0.2)^2
+  // at fixed x1 is least at 10 x2 = (1.2 - x1 + 4 (x1 + 0.2)) / 5 = 0.4 + 0.6 x1, which is
+  // inside the box for x1 near 0.5, and the best x1 < 0.5 is then the bound.
+  const auto f1 = surface(0, 1, 10, 0, 0, 0), f2 = surface(0, 1, -10, 0, 0, 0);
+  const Target t1{1.2, 0.2, 1}, t2{-0.2, 0.1, 1};
+  const auto g = closest_admissible_point(f1, t1, f2, t2);
+  REQUIRE(g);
+  CHECK(g->x[0] == Approx(0.5).margin(1e-6));
+  CHECK(g->x[1] == Approx((0.4 + 0.6 * 0.5) / 10).margin(1e-6));
+  // A region that misses the design box has no closest point.
+  SolveOptions outside;
+  outside.admissible.x1_upper = 0.05;
+  CHECK_FALSE(closest_admissible_point(f1, t1, f2, t2, outside));
+}

@@ -42,6 +42,8 @@ struct SolveOptions {
 };
 
 struct RootGroup {
+  // false for the closest admissible point, which solves neither equation exactly.
+  bool exact = true;
   Eigen::Vector2d x = Eigen::Vector2d::Zero();
   Eigen::Vector2d residual = Eigen::Vector2d::Zero();  // f_i(x) - y_i after polishing
   Eigen::Matrix2d jacobian = Eigen::Matrix2d::Zero();  // rows: gradients of f1, f2
@@ -68,5 +70,16 @@ std::vector<double> x2_resultant(const QuadraticSurface& f1, double y1, const Qu
 std::vector<RootGroup> solve_surface_pair(const QuadraticSurface& f1, const Target& t1,
                                           const QuadraticSurface& f2, const Target& t2,
                                           const SolveOptions& options = {});
+
+// For when no root group is admissible: the point of the design box inside the admissible
+// region where the surfaces come closest to their targets, by the sum of
+// ((f_i - y_i) / s_i)^2, s_i^2 = prediction variance + sd_i^2 / n_i (1 where both are zero).
+// Found by grid search refined around the best cell, so no starting guess decides it. It is
+// the calibration that a model unable to meet both targets can do best: the closing-the-loop
+// stage can still check it. exact = false; residual = f(x) - y. Absent when the two regions
+// do not overlap.
+std::optional<RootGroup> closest_admissible_point(const QuadraticSurface& f1, const Target& t1,
+                                                  const QuadraticSurface& f2, const Target& t2,
+                                                  const SolveOptions& options = {});
 
 }  // namespace repose::analysis
