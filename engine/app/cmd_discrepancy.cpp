@@ -46,7 +46,8 @@ using repose::app::read_json_file;
 Eigen::Vector2d parse_pair(const std::string& text, const std::string& option) {
   const auto comma = text.find(',');
   if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos) {
-    throw repose::InputError("command line", option, "expected two numbers a,b, got '" + text + "'");
+    throw repose::InputError("command line", option,
+                             "expected two numbers a,b, got '" + text + "'");
   }
   return {repose::app::parse_number(text.substr(0, comma), option),
           repose::app::parse_number(text.substr(comma + 1), option)};
@@ -61,9 +62,8 @@ std::vector<ObservableSurface> read_surfaces(const std::vector<std::string>& fit
     const std::string observable = doc.contains("response") && doc["response"].is_string()
                                        ? doc["response"].get<std::string>()
                                        : "angle";
-    surfaces.push_back({{container, observable},
-                        repose::analysis::surface_from_fit_json(doc, path),
-                        path});
+    surfaces.push_back(
+        {{container, observable}, repose::analysis::surface_from_fit_json(doc, path), path});
   }
   return surfaces;
 }
@@ -104,8 +104,8 @@ std::optional<SensitivitySplit> sensitivities(const std::optional<std::string>& 
     return split_calibration(from_runs, kCalibrationParameters, *runs_path);
   }
   SensitivitySplit split;
-  split.calibration = surface_sensitivities(keys, surfaces, root, *fit_steps,
-                                            kCalibrationParameters, "--fit");
+  split.calibration =
+      surface_sensitivities(keys, surfaces, root, *fit_steps, kCalibrationParameters, "--fit");
   for (auto& s : from_runs) {
     for (const auto& name : kCalibrationParameters) {
       if (s.parameter == name) {
@@ -122,11 +122,10 @@ std::optional<SensitivitySplit> sensitivities(const std::optional<std::string>& 
 }
 
 int run_discrepancy(const std::vector<std::string>& args) {
-  const repose::app::Options opts(
-      args,
-      {"measured", "verification", "sensitivity", "root", "fit-sensitivity", "alpha", "calibrated",
-       "out"},
-      {"fit"});
+  const repose::app::Options opts(args,
+                                  {"measured", "verification", "sensitivity", "root",
+                                   "fit-sensitivity", "alpha", "calibrated", "out"},
+                                  {"fit"});
   if (opts.help()) {
     fmt::print("{}", kUsage);
     return 0;
@@ -176,15 +175,15 @@ int run_discrepancy(const std::vector<std::string>& args) {
   report.error_splits = std::move(splits);
 
   json doc = to_json(report);
-  doc["inputs"] = {{"measured", measured_path},
-                   {"verification", verification_path},
-                   {"sensitivity", sens_path ? json(*sens_path) : json(nullptr)},
-                   {"fits", opts.all("fit")},
-                   {"root", root_text ? json(*root_text) : json(nullptr)},
-                   {"fit_sensitivity", opts.get("fit-sensitivity")
-                                           ? json(*opts.get("fit-sensitivity"))
-                                           : json(nullptr)},
-                   {"alpha", options.alpha}};
+  doc["inputs"] = {
+      {"measured", measured_path},
+      {"verification", verification_path},
+      {"sensitivity", sens_path ? json(*sens_path) : json(nullptr)},
+      {"fits", opts.all("fit")},
+      {"root", root_text ? json(*root_text) : json(nullptr)},
+      {"fit_sensitivity",
+       opts.get("fit-sensitivity") ? json(*opts.get("fit-sensitivity")) : json(nullptr)},
+      {"alpha", options.alpha}};
   doc["engine_version"] = repose::engine_version();
   repose::write_text_atomically(out, doc.dump(2) + "\n");
   fmt::print("{}\n", report.decision.verdict);

@@ -63,8 +63,12 @@ std::vector<Sensitivity> surface_sensitivities(const std::vector<ObservableKey>&
   const Eigen::Index n = static_cast<Eigen::Index>(keys.size());
   std::vector<Sensitivity> out;
   for (int k = 0; k < 2; ++k) {
-    Sensitivity s{names[k], steps[k], Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n),
-                  Eigen::VectorXi::Zero(n), kSurfaceMethod};
+    Sensitivity s{names[k],
+                  steps[k],
+                  Eigen::VectorXd::Zero(n),
+                  Eigen::VectorXd::Zero(n),
+                  Eigen::VectorXi::Zero(n),
+                  kSurfaceMethod};
     const auto d = basis_derivative(k, root[0], root[1]);
     for (Eigen::Index i = 0; i < n; ++i) {
       const auto& surface = surface_for(keys[i], surfaces, option).surface;

@@ -36,9 +36,11 @@ TEST_CASE("Surface sensitivities are the gradient at the root times the step", "
   const std::vector<ObservableKey> keys = {{"acrylic_box", "angle"},
                                            {"aluminium_cylinder", "fill_height"}};
   const std::vector<ObservableSurface> surfaces = {
-      {{"aluminium_cylinder", "fill_height"}, surface(0.08, -0.01, 0.05, 0.2, 0.03, -1.5, 1e-8),
+      {{"aluminium_cylinder", "fill_height"},
+       surface(0.08, -0.01, 0.05, 0.2, 0.03, -1.5, 1e-8),
        "cyl.json"},
-      {{"acrylic_box", "angle"}, surface(19.0, 47.6, 124.0, 277.7, -37.1, -1070.8, 1.0),
+      {{"acrylic_box", "angle"},
+       surface(19.0, 47.6, 124.0, 277.7, -37.1, -1070.8, 1.0),
        "box.json"},
   };
   const Eigen::Vector2d root(0.285, 0.087), steps(0.15, 0.03);
@@ -99,9 +101,9 @@ TEST_CASE("Surface sensitivities refuse a missing, doubled or covariance-less su
   };
   CHECK_THAT(message({{{"aluminium_cylinder", "angle"}, f, "cyl.json"}}),
              Catch::Contains("--fit") && Catch::Contains("'acrylic_box', observable 'angle'"));
-  CHECK_THAT(message({{{"acrylic_box", "angle"}, f, "a.json"}, {{"acrylic_box", "angle"}, f, "b.json"}}),
-             Catch::Contains("two surfaces") && Catch::Contains("a.json") &&
-                 Catch::Contains("b.json"));
+  CHECK_THAT(
+      message({{{"acrylic_box", "angle"}, f, "a.json"}, {{"acrylic_box", "angle"}, f, "b.json"}}),
+      Catch::Contains("two surfaces") && Catch::Contains("a.json") && Catch::Contains("b.json"));
   auto bare = f;
   bare.covariance.reset();
   CHECK_THAT(message({{{"acrylic_box", "angle"}, bare, "paper.json"}}),
