@@ -5,6 +5,7 @@
 
 #include <fmt/core.h>
 
+#include "repose/analysis/sample_stats.hpp"
 #include "repose/error.hpp"
 
 namespace repose::analysis {
@@ -41,13 +42,8 @@ MeasuredTarget measured_target(const CsvTable& table, const std::string& contain
         table.source(), "value",
         fmt::format("only one replicate for {} {}: no standard deviation", container, observable));
   }
-  const double n = static_cast<double>(values.size());
-  double mean = 0;
-  for (double v : values) mean += v;
-  mean /= n;
-  double ss = 0;
-  for (double v : values) ss += (v - mean) * (v - mean);
-  m.target = {mean, std::sqrt(ss / (n - 1)), static_cast<int>(values.size())};
+  const auto stats = sample_stats(values);
+  m.target = {stats.mean, stats.sd, stats.n};
   return m;
 }
 

@@ -55,7 +55,7 @@ json corrected_json(const ResidualSet& set, const LinearFit& fit) {
                     {"before", r.residual},
                     {"after", after},
                     {"z_before", r.z()},
-                    {"z_after", after / r.standard_error()}});
+                    {"z_after", after / r.noise_standard_error()}});
   }
   return rows;
 }
@@ -145,6 +145,9 @@ json to_json(const DiscrepancyReport& report) {
                          {"simulated", stats_json(r.simulated)},
                          {"residual", r.residual},
                          {"se", r.standard_error()},
+                         {"dof", r.dof},
+                         {"t", r.t()},
+                         {"noise_se", r.noise_standard_error()},
                          {"z", r.z()}});
   }
   for (const auto& k : set.not_simulated) {

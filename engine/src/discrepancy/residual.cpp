@@ -2,37 +2,46 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/core.h>
+#include <gsl/gsl_cdf.h>
+#include <gsl/gsl_randist.h>
 
 #include "repose/analysis/measured_target.hpp"
 #include "repose/error.hpp"
 
 namespace repose::discrepancy {
 
-double SampleStats::standard_error() const {
-  return sd / std::sqrt(static_cast<double>(n));
-}
-
-SampleStats sample_stats(const std::vector<double>& values) {
-  if (values.size() < 2) {
-    throw std::invalid_argument("a standard deviation needs at least two replicates");
-  }
-  const double n = static_cast<double>(values.size());
-  double mean = 0;
-  for (double v : values) mean += v;
-  mean /= n;
-  double ss = 0;
-  for (double v : values) ss += (v - mean) * (v - mean);
-  return {mean, std::sqrt(ss / (n - 1)), static_cast<int>(values.size())};
-}
-
 double ObservableResidual::standard_error() const {
   return std::sqrt(variance);
 }
 double ObservableResidual::z() const {
+  return residual / noise_standard_error();
+}
+
+double ObservableResidual::t() const {
   return residual / standard_error();
+}
+
+double ObservableResidual::noise_standard_error() const {
+  return std::sqrt(noise_variance);
+}
+
+double welch_dof(const SampleStats& first, const SampleStats& second) {
+  const double a = std::pow(first.standard_error(), 2), b = std::pow(second.standard_error(), 2);
+  const double denominator = a * a / (first.n - 1) + b * b / (second.n - 1);
+  return denominator > 0 ? (a + b) * (a + b) / denominator
+                         : std::numeric_limits<double>::infinity();
+}
+
+double normal_score(double t, double dof) {
+  if (!std::isfinite(dof)) return t;
+  if (std::abs(t) < 1e-8) return t * gsl_ran_tdist_pdf(0.0, dof) / gsl_ran_ugaussian_pdf(0.0);
+  // Upper tails, not 1 - p: the far tail of a huge |t| must not round to 1.
+  const double z = gsl_cdf_ugaussian_Qinv(gsl_cdf_tdist_Q(std::abs(t), dof));
+  return std::copysign(z, t);
 }
 
 Eigen::VectorXd ResidualSet::residuals() const {
@@ -43,7 +52,7 @@ Eigen::VectorXd ResidualSet::residuals() const {
 
 Eigen::VectorXd ResidualSet::variances() const {
   Eigen::VectorXd v(rows.size());
-  for (std::size_t i = 0; i < rows.size(); ++i) v[i] = rows[i].variance;
+  for (std::size_t i = 0; i < rows.size(); ++i) v[i] = rows[i].noise_variance;
   return v;
 }
 
@@ -88,6 +97,12 @@ ResidualSet assemble_residuals(const analysis::CsvTable& measured, const RunTabl
                                    "identical, so the residual has no noise scale",
                                    k.container));
     }
+    row.dof = welch_dof(row.measured, row.simulated);
+    // z = ratio * t, so the residual / z that gives z back is se / ratio.
+    const double t = row.t();
+    const double ratio =
+        std::abs(t) < 1e-8 ? normal_score(1e-9, row.dof) / 1e-9 : normal_score(t, row.dof) / t;
+    row.noise_variance = row.variance / (ratio * ratio);
     set.rows.push_back(std::move(row));
   }
   if (set.rows.empty()) {

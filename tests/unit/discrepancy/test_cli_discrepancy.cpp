@@ -37,7 +37,9 @@ const std::array<Obs, 6> kObs = {{
     {"aluminium_cylinder", "cone_angle", 27.0, 0.8, 0.7, 1.8, 1.0, 0.2, 0.25, 0.05},
     {"aluminium_cylinder", "heap_height", 0.030, 0.0015, 0.001, 0.0012, 0.002, 0.003, 0.0, 0.0002},
 }};
-constexpr double kStepsStatic = 0.4, kStepsRolling = -0.6, kTheta = 1.5;
+// kTheta: strong enough that the residual is beyond noise even with the heavy tails of t on
+// the ~3 Welch degrees of freedom that 3 replicates a side leave.
+constexpr double kStepsStatic = 0.4, kStepsRolling = -0.6, kTheta = 3.0;
 const std::array<double, 3> kPattern = {-1.0, 0.0, 1.0};  // sd 1, mean 0
 
 double measured_mean(const Obs& o) {
@@ -144,8 +146,18 @@ TEST_CASE("repose discrepancy names the hidden effect and recovers its strength"
     CHECK(res[i]["simulated"]["sd"].get<double>() == Approx(o.sim_sd).epsilon(1e-9));
     CHECK(res[i]["residual"].get<double>() == Approx(r).epsilon(1e-9));
     CHECK(res[i]["se"].get<double>() == Approx(se).epsilon(1e-9));
-    CHECK(res[i]["z"].get<double>() == Approx(r / se).epsilon(1e-9));
-    chi2_root += (r / se) * (r / se);
+    // Welch: a = s_m^2 / 3, b = s_s^2 / 3, dof = (a + b)^2 / (a^2 / 2 + b^2 / 2); z is the
+    // normal score of t's two-sided p, and it is z that chi^2 adds up.
+    const double a = o.meas_sd * o.meas_sd / 3, b = o.sim_sd * o.sim_sd / 3;
+    const double dof = (a + b) * (a + b) / (a * a / 2 + b * b / 2);
+    const double t = r / se;
+    const double z = std::copysign(gsl_cdf_ugaussian_Qinv(gsl_cdf_tdist_Q(std::abs(t), dof)), t);
+    CHECK(res[i]["dof"].get<double>() == Approx(dof).epsilon(1e-9));
+    CHECK(res[i]["t"].get<double>() == Approx(t).epsilon(1e-9));
+    CHECK(res[i]["z"].get<double>() == Approx(z).epsilon(1e-9));
+    CHECK(std::abs(z) < std::abs(t));  // heavier tails: a t is less surprising than a z
+    CHECK(res[i]["noise_se"].get<double>() == Approx(r / z).epsilon(1e-9));
+    chi2_root += z * z;
     // Calibration sensitivities: the mean paired difference and its SE.
     CHECK(d["calibration"][0]["change"][i].get<double>() == Approx(o.j_static).epsilon(1e-9));
     CHECK(d["calibration"][0]["change_se"][i].get<double>() ==
@@ -186,7 +198,7 @@ TEST_CASE("repose discrepancy names the hidden effect and recovers its strength"
   const auto& dec = d["decision"];
   CHECK(dec["outcome"] == "effect chosen");
   CHECK(dec["chosen"] == "cohesion");
-  CHECK(dec["strength"].get<double>() == Approx(150.0).epsilon(1e-9));
+  CHECK(dec["strength"].get<double>() == Approx(kTheta * 100).epsilon(1e-9));
   CHECK(dec["candidate_threshold"].get<double>() == Approx(0.025));
   CHECK(run.out.find("candidate 'cohesion' explains it") != std::string::npos);
   for (const auto& c : d["corrected_residuals"]) {

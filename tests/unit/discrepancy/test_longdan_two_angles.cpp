@@ -7,6 +7,7 @@
 #include <string>
 
 #include <fmt/core.h>
+#include <gsl/gsl_cdf.h>
 #include <nlohmann/json.hpp>
 
 #include "cli_workdir.hpp"
@@ -106,7 +107,13 @@ TEST_CASE("two angles and two calibration parameters: untestable, nothing identi
     const double se = std::sqrt(variance(meas[c]) / 5 + variance(sims[c]) / 5);
     CHECK(d["residuals"][c]["residual"].get<double>() == Approx(r).epsilon(1e-12));
     CHECK(d["residuals"][c]["se"].get<double>() == Approx(se).epsilon(1e-12));
-    chi2 += r * r / (se * se);
+    // chi^2 adds the normal scores of Welch's t (dof from both sides' 5 replicates).
+    const double a = variance(meas[c]) / 5, b = variance(sims[c]) / 5;
+    const double dof = (a + b) * (a + b) / (a * a / 4 + b * b / 4);
+    const double t = r / se;
+    const double z = std::copysign(gsl_cdf_ugaussian_Qinv(gsl_cdf_tdist_Q(std::abs(t), dof)), t);
+    CHECK(d["residuals"][c]["z"].get<double>() == Approx(z).epsilon(1e-9));
+    chi2 += z * z;
   }
   CHECK(d["residuals"][0]["residual"].get<double>() == Approx(22.732 - 22.44).epsilon(1e-12));
   CHECK(d["chi_square"]["at_root"]["value"].get<double>() == Approx(chi2).epsilon(1e-12));

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "repose/analysis/csv_table.hpp"
+#include "repose/analysis/sample_stats.hpp"
 #include "repose/discrepancy/run_table.hpp"
 
 namespace repose::discrepancy {
@@ -20,16 +21,8 @@ struct ObservableKey {
   }
 };
 
-// Mean, sample standard deviation (n - 1) and count of replicates.
-struct SampleStats {
-  double mean = 0;
-  double sd = 0;
-  int n = 0;
-  double standard_error() const;  // sd / sqrt(n)
-};
-
-// Throws std::invalid_argument for fewer than two values (no standard deviation).
-SampleStats sample_stats(const std::vector<double>& values);
+using analysis::sample_stats;
+using analysis::SampleStats;
 
 struct ObservableResidual {
   ObservableKey key;
@@ -38,9 +31,26 @@ struct ObservableResidual {
   SampleStats simulated;
   double residual = 0;  // measured.mean - simulated.mean
   double variance = 0;  // measured sd^2 / n + simulated sd^2 / n
-  double standard_error() const;
-  double z() const;  // residual / standard error
+  // Welch-Satterthwaite degrees of freedom of that variance: with 3-5 replicates a side the
+  // sample sds are themselves noisy, and t = residual / se has heavy tails.
+  double dof = 0;
+  // The variance of a normal residual that is as surprising as t on `dof` degrees of freedom:
+  // (residual / z)^2 with z the normal score of t's two-sided p. This is what weighs the
+  // residual in chi^2; without it one sd that came out small by chance (an sd of 4 replicates
+  // is a third of the true one about one time in twenty) made a z of 5 and a false positive.
+  double noise_variance = 0;
+  double standard_error() const;        // sqrt(variance)
+  double t() const;                     // residual / standard error
+  double noise_standard_error() const;  // sqrt(noise_variance)
+  double z() const;                     // residual / noise standard error
 };
+
+// Welch-Satterthwaite degrees of freedom of a / 1 + b / 1 with a = s1^2 / n1, b = s2^2 / n2.
+double welch_dof(const SampleStats& first, const SampleStats& second);
+
+// The normal score with the same two-sided tail probability as t on dof degrees of freedom,
+// with t's sign. At t = 0 it is 0; small |t| scale by f_t(0) / phi(0).
+double normal_score(double t, double dof);
 
 struct ResidualSet {
   std::vector<ObservableResidual> rows;
@@ -48,7 +58,7 @@ struct ResidualSet {
   std::vector<ObservableKey> not_simulated;
 
   Eigen::VectorXd residuals() const;
-  Eigen::VectorXd variances() const;
+  Eigen::VectorXd variances() const;  // the noise variances
   // Inverse covariance of the residuals. Diagonal: observables are treated as independent,
   // because a handful of replicates cannot estimate a 6x6 covariance per container (the
   // sample covariance would be singular), and measured observables are often different
