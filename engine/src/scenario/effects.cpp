@@ -6,6 +6,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include <fmt/core.h>
@@ -125,21 +126,44 @@ void stiffness_scale(json& run, double theta) {
   set_number(k, k.get<double>() * std::pow(10.0, theta));
 }
 
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
 const std::vector<Effect> kEffects{
-    {"size_std", "relative sd of the kernel size factor (normal); replaces the variety's",
-     "0 <= theta < 1/3", [](double t) { return t >= 0 && t < 1.0 / 3; }, &size_std},
-    {"wall_static_friction", "kernel-wall and kernel-floor static friction x (1 + theta)",
-     "theta > -1", [](double t) { return t > -1; }, &wall_static_friction},
-    {"wall_rolling_friction", "kernel-wall and kernel-floor rolling friction x (1 + theta)",
-     "theta > -1", [](double t) { return t > -1; }, &wall_rolling_friction},
-    {"cohesion", "kernel-kernel cohesion energy density k_c, J/m^3 (linear cohesion)", "theta >= 0",
-     [](double t) { return t >= 0; }, &cohesion},
-    {"rolling_model_epsd", "1: rolling model 'epsd' (elastic-plastic spring-dashpot, type C)",
-     "theta = 0 or 1", [](double t) { return t == 0 || t == 1; }, &rolling_model_epsd},
-    {"aspect_scale", "sphere centres x(1+theta) along the long axis, x(1+theta)^-1/2 across",
-     "theta > -0.5", [](double t) { return t > -0.5; }, &aspect_scale},
-    {"stiffness_scale", "time.stiffness_scale x 10^theta (-1: ten times softer)",
-     "-3 <= theta <= 1", [](double t) { return t >= -3 && t <= 1; }, &stiffness_scale},
+    {"size_std",
+     "relative sd of the kernel size factor (normal); replaces the variety's",
+     "0 <= theta < 1/3",
+     {0.0, 1.0 / 3, true, false},
+     &size_std},
+    {"wall_static_friction",
+     "kernel-wall and kernel-floor static friction x (1 + theta)",
+     "theta > -1",
+     {-1.0, kInf, false, true},
+     &wall_static_friction},
+    {"wall_rolling_friction",
+     "kernel-wall and kernel-floor rolling friction x (1 + theta)",
+     "theta > -1",
+     {-1.0, kInf, false, true},
+     &wall_rolling_friction},
+    {"cohesion",
+     "kernel-kernel cohesion energy density k_c, J/m^3 (linear cohesion)",
+     "theta >= 0",
+     {0.0, kInf, true, true},
+     &cohesion},
+    {"rolling_model_epsd",
+     "1: rolling model 'epsd' (elastic-plastic spring-dashpot, type C)",
+     "theta = 0 or 1",
+     {0.0, 1.0, true, true, true},
+     &rolling_model_epsd},
+    {"aspect_scale",
+     "sphere centres x(1+theta) along the long axis, x(1+theta)^-1/2 across",
+     "theta > -0.5",
+     {-0.5, kInf, false, true},
+     &aspect_scale},
+    {"stiffness_scale",
+     "time.stiffness_scale x 10^theta (-1: ten times softer)",
+     "-3 <= theta <= 1",
+     {-3.0, 1.0, true, true},
+     &stiffness_scale},
 };
 
 std::string known_names() {
@@ -149,13 +173,39 @@ std::string known_names() {
 }
 
 void check_range(const Effect& e, double theta) {
-  if (!std::isfinite(theta) || !e.valid(theta))
+  if (!std::isfinite(theta) || !e.bounds.contains(theta))
     throw InputError(
         kCommandLine, field_of(e.name),
         fmt::format("theta = {} is out of range: {} needs {}", theta, e.name, e.range));
 }
 
+json bound(double v) {
+  return std::isfinite(v) ? json(v) : json(nullptr);
+}
+
 }  // namespace
+
+bool ThetaRange::contains(double theta) const {
+  if (switch_only) return theta == 0 || theta == 1;
+  const bool above = lower_inclusive ? theta >= lower : theta > lower;
+  const bool below = upper_inclusive ? theta <= upper : theta < upper;
+  return above && below;
+}
+
+json effects_json() {
+  json list = json::array();
+  for (const auto& e : kEffects) {
+    list.push_back({{"name", e.name},
+                    {"meaning", e.meaning},
+                    {"range", e.range},
+                    {"lower", bound(e.bounds.lower)},
+                    {"upper", bound(e.bounds.upper)},
+                    {"lower_inclusive", e.bounds.lower_inclusive},
+                    {"upper_inclusive", e.bounds.upper_inclusive},
+                    {"switch", e.bounds.switch_only}});
+  }
+  return list;
+}
 
 const std::vector<Effect>& effects() {
   return kEffects;

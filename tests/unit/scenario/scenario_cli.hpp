@@ -24,6 +24,7 @@ inline const fs::path kCylinder = kData / "containers" / "aluminium_cylinder.jso
 struct CliResult {
   int rc;
   std::string err;
+  std::string out;
 };
 
 inline fs::path scratch(const std::string& tag) {
@@ -34,14 +35,19 @@ inline fs::path scratch(const std::string& tag) {
   return d;
 }
 
-inline CliResult repose_cli(const std::string& args, const fs::path& dir) {
-  const fs::path err = dir / "stderr.txt";
-  const std::string cmd = std::string(REPOSE_BINARY) + " " + args + " >/dev/null 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(err);
+inline std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
   std::stringstream s;
   s << in.rdbuf();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, s.str()};
+  return s.str();
+}
+
+inline CliResult repose_cli(const std::string& args, const fs::path& dir) {
+  const fs::path err = dir / "stderr.txt", out = dir / "stdout.txt";
+  const std::string cmd =
+      std::string(REPOSE_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string();
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err), slurp(out)};
 }
 
 // "prepare" with the centre design point and seed 7, plus `extra` arguments.

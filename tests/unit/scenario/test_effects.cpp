@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <optional>
@@ -309,4 +310,51 @@ TEST_CASE("prepare --effect on the command line: recorded, before --set, listed 
   CHECK(help.rc == 2);
   for (const auto& e : repose::scenario::effects())
     CHECK(help.err.find(e.name) != std::string::npos);
+}
+
+TEST_CASE("effects: the bounds of theta, in messages, in contains() and in `repose effects`",
+          "[scenario][effects]") {
+  using repose::scenario::find_effect;
+  const auto& size = find_effect("size_std").bounds;
+  CHECK(size.contains(0.0));
+  CHECK(size.contains(0.3333));
+  CHECK_FALSE(size.contains(1.0 / 3));  // exclusive
+  CHECK_FALSE(size.contains(-1e-12));
+  const auto& aspect = find_effect("aspect_scale").bounds;
+  CHECK_FALSE(aspect.contains(-0.5));
+  CHECK(aspect.contains(-0.4999));
+  CHECK(aspect.contains(10.0));
+  const auto& epsd = find_effect("rolling_model_epsd").bounds;
+  CHECK(epsd.contains(0.0));
+  CHECK(epsd.contains(1.0));
+  CHECK_FALSE(epsd.contains(0.5));
+  CHECK(find_effect("stiffness_scale").bounds.contains(1.0));
+  CHECK_FALSE(find_effect("stiffness_scale").bounds.contains(1.0001));
+
+  const auto d = scratch("effects_list");
+  const auto r = repose_cli("effects", d);
+  REQUIRE(r.rc == 0);
+  const json list = json::parse(r.out);
+  REQUIRE(list.size() == repose::scenario::effects().size());
+  for (const auto& e : list) {
+    const auto& b = find_effect(e["name"].get<std::string>()).bounds;
+    INFO(e.dump());
+    CHECK(e["range"] == find_effect(e["name"].get<std::string>()).range);
+    CHECK(e["switch"] == b.switch_only);
+    if (e["lower"].is_null()) {
+      CHECK(std::isinf(b.lower));
+    } else {
+      CHECK(e["lower"].get<double>() == b.lower);
+      CHECK(b.contains(b.lower) == e["lower_inclusive"].get<bool>());
+    }
+    if (e["upper"].is_null()) {
+      CHECK(std::isinf(b.upper));
+    } else {
+      CHECK(b.contains(b.upper) == e["upper_inclusive"].get<bool>());
+    }
+  }
+  const json cohesion = *std::find_if(list.begin(), list.end(),
+                                      [](const json& e) { return e["name"] == "cohesion"; });
+  CHECK(cohesion["lower"] == 0.0);
+  CHECK(cohesion["upper"].is_null());
 }

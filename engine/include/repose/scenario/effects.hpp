@@ -3,6 +3,7 @@
 // run file. theta = 0 leaves the file exactly as it was, because the closing-the-loop stage
 // (docs/discrepancy.md) takes finite differences in theta from the base model.
 #pragma once
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -11,11 +12,22 @@
 
 namespace repose::scenario {
 
+// The theta an effect accepts: an interval, or for a switch only 0 and 1. The bounds are data,
+// so that the workflow can clamp a fitted theta to them (`repose effects`) without a copy.
+struct ThetaRange {
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
+  bool lower_inclusive = true;
+  bool upper_inclusive = true;
+  bool switch_only = false;  // theta = 0 or 1
+  bool contains(double theta) const;
+};
+
 struct Effect {
   std::string name;
   std::string meaning;  // one line: what theta is
   std::string range;    // the valid theta, as written in messages and the help text
-  bool (*valid)(double theta);
+  ThetaRange bounds;
   void (*apply)(nlohmann::json& run, double theta);
 };
 
@@ -36,5 +48,8 @@ void apply_effects(nlohmann::json& run, const std::vector<std::pair<std::string,
 
 // One line per effect for `repose prepare --help`.
 std::string effects_help();
+
+// Every effect as JSON: name, meaning, range and its bounds (null where unbounded).
+nlohmann::json effects_json();
 
 }  // namespace repose::scenario
