@@ -1,7 +1,9 @@
 # The loop test (tests/workflow/test_loop.sh), merged over config/smoke.yaml: enough replicates
 # that the residual's variances have a few degrees of freedom (with 2 a side, an sd has one and
-# the chi-square test is badly anti-conservative), and steps large enough to stand out of the
-# smoke scale's noise (a tiny heap's angle scatters ~3.5 deg between seeds).
+# the chi-square test is badly anti-conservative), and candidate steps large enough to stand out
+# of the smoke scale's noise (a tiny heap's angle scatters ~3.5 deg between seeds). The mu_s,
+# mu_r sensitivities come from the design's surfaces (paper.yaml's default); their steps here
+# are only the unit they are reported in. Two recalibration rounds (paper.yaml's default).
 verify:
   replicates: 3
 loop:

@@ -34,10 +34,16 @@ loop:
   # angles, so the outcome is "untestable" and no runs are spent).
   alpha: 0.05
   pairs: 3              # common-seed pairs per container (the first verification replicates)
-  after_replicates: 5   # runs per container of the recalibrated model
-  steps:                # finite-difference steps of the calibration parameters, large enough
-    static_friction: 0.1  # to stand out of the replicate noise (~2-3 deg a run at full scale)
-    rolling_friction: 0.02
+  after_replicates: 5   # runs per container of the recalibrated model, each round
+  rounds: 2             # recalibration rounds at most: round 1 adds the effect, round 2 is one
+                        # more step from round 1's runs (ends early when within noise)
+  # Where the sensitivities to mu_s and mu_r come from: "surfaces", the gradients at the root of
+  # quadratic surfaces fitted over the design runs to every measured observable (no runs, and
+  # far less noise than a few pairs); "runs", common-seed finite differences at the root.
+  calibration_sensitivity: surfaces
+  steps:                # steps of the calibration parameters: the unit the sensitivities are
+    static_friction: 0.1  # reported in, and for "runs" the finite-difference steps, large enough
+    rolling_friction: 0.02  # to stand out of the replicate noise (~2-3 deg a run at full scale)
   candidates:           # effect and plausible step of its theta (repose prepare --effect); a
                         # list, so that a config merged over this one replaces it whole
     - {effect: size_std, step: 0.1}                # relative sd of the kernel size

@@ -45,6 +45,9 @@ h = s["held_out_rms_normalised_error"]
 print(f"  {a['case']}: hidden {a['effect']} (theta {a['theta']}); outcome '{s['outcome']}', chosen "
       f"{s['chosen']}, held-out RMS error/sd {h['before']} -> {h['after']} ({secs} s)")
 print(f"  verdict: {s['verdict']}")
+for r in s.get("rounds", []):
+    print(f"  round {r['round']}: chi2 of its runs {r['chi_square_of_runs']}, held-out "
+          f"{r.get('held_out_rms_normalised_error')}, kept {r['kept']}, stopped: {r['stopped']}")
 if a["effect"] == "none":
     ok = s["outcome"] == "residual within noise" and s["added"] is None
     print(("PASS" if ok else "FAIL") + f" {a['case']}: no significant residual, nothing added"

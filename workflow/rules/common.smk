@@ -172,9 +172,45 @@ def loop_root_verify():
     return [p for p in verify_design() if int(p["root_group"]) == group]
 
 
-def after_design():
-    """Runs of the recalibrated model; known once the recalibrate checkpoint has run."""
-    return read_points(checkpoints.recalibrate.get().output.design)
+def loop_fits(wildcards):
+    """The surfaces `repose discrepancy` reads: with calibration sensitivities from surfaces and
+    a testable root, one per measured (container, observable); otherwise the calibrated
+    response's, for the error split."""
+    with open(checkpoints.loop_design.get().output.root) as f:
+        root = json.load(f)
+    if root["testable"] and config["loop"]["calibration_sensitivity"] == "surfaces":
+        return [f"{R}/loop/fit/{c}/{o}.json" for c, o in root["measured_pairs"]]
+    return [f"{R}/fit/{c}.json" for c in CONTAINERS]
+
+
+def recalibration_file(k):
+    return checkpoints.recalibrate.get(round=str(k)).output.recalibration
+
+
+def after_design(k):
+    """Runs of round k's recalibrated model; known once its recalibrate checkpoint has run."""
+    return read_points(checkpoints.recalibrate.get(round=str(k)).output.design)
+
+
+def after_rounds():
+    """The rounds of recalibration that moved the model, 1, 2, ... up to loop.rounds: each
+    starts from the runs of the one before, and the first that adds nothing ends them."""
+    rounds = []
+    for k in range(1, config["loop"]["rounds"] + 1):
+        with open(recalibration_file(k)) as f:
+            if json.load(f)["added"] is None:
+                break
+        rounds.append(k)
+    return rounds
+
+
+def all_after_points():
+    return [p for k in after_rounds() for p in after_design(k)]
+
+
+def after_point(run_id):
+    from loop_points import after_round
+    return [p for p in after_design(after_round(run_id)) if p["run_id"] == run_id]
 
 
 def synthetic_points(case=None):
@@ -185,15 +221,17 @@ def synthetic_points(case=None):
             for p in points(config["variety"], c, CONTAINERS)]
 
 
-STAGE_POINTS = {"verify": verify_design, "loop": loop_design, "after": after_design,
-                "synthetic": synthetic_points}
+STAGE_POINTS = {"verify": verify_design, "loop": loop_design, "synthetic": synthetic_points}
 
 
 def point(wildcards):
-    """The design, verification or loop point of a run directory."""
+    """The design, verification or loop point of a run directory. An after-run is looked up
+    in its own round only: the later rounds depend on it."""
     if wildcards.stage == "runs":
         return DESIGN_BY_ID[wildcards.run_id]
-    for p in STAGE_POINTS[wildcards.stage]():
+    points = (after_point(wildcards.run_id) if wildcards.stage == "after"
+              else STAGE_POINTS[wildcards.stage]())
+    for p in points:
         if p["run_id"] == wildcards.run_id:
             return p
     raise WorkflowError(f"no {wildcards.stage} run {wildcards.run_id}")
@@ -243,3 +281,5 @@ wildcard_constraints:
     stage="runs|verify|loop|after|synthetic",
     run_id="[A-Za-z0-9_.-]+",
     container_name="|".join(CONTAINERS),
+    observable="[a-z_]+",
+    round="[1-9][0-9]*",

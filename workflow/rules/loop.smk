@@ -22,6 +22,7 @@ checkpoint loop_design:
         containers=CONTAINERS,
         pairs=config["loop"]["pairs"],
         steps=config["loop"]["steps"],
+        calibration_sensitivity=config["loop"]["calibration_sensitivity"],
         candidates={c["effect"]: c["step"] for c in config["loop"]["candidates"]},
     log:
         f"{R}/logs/loop/design.log",
@@ -57,13 +58,36 @@ rule loop_tables:
         "../scripts/write_loop_tables.py"
 
 
+# A quadratic surface over the design runs for one measured observable: its gradient at the
+# root is the sensitivity to mu_s, mu_r (loop.calibration_sensitivity: surfaces).
+rule loop_fit:
+    input:
+        table=f"{R}/runs.csv",
+        engine=ancient(ENGINE),
+    output:
+        fit=f"{LOOP}/fit/{{container_name}}/{{observable}}.json",
+        fit_m=m(f"{LOOP}/fit/{{container_name}}/{{observable}}.json"),
+    params:
+        engine=ENGINE,
+        engine_sha256=ENGINE_SHA256,
+        response=lambda wc: wc.observable,
+    log:
+        f"{R}/logs/loop/fit/{{container_name}}/{{observable}}.log",
+    benchmark:
+        f"{R}/benchmarks/loop/fit/{{container_name}}/{{observable}}.tsv"
+    resources:
+        **res("fit"),
+    script:
+        "../scripts/fit_surface.py"
+
+
 rule discrepancy:
     input:
         root=f"{LOOP}/root.json",
         measured=MEASURED,
         verify=f"{LOOP}/verify.csv",
         sensitivity=f"{LOOP}/sensitivity.csv",
-        fits=expand(f"{R}/fit/{{container_name}}.json", container_name=CONTAINERS),
+        fits=loop_fits,
         engine=ancient(ENGINE),
     output:
         discrepancy=f"{LOOP}/discrepancy.json",
@@ -72,7 +96,7 @@ rule discrepancy:
         engine=ENGINE,
         engine_sha256=ENGINE_SHA256,
         alpha=config["loop"]["alpha"],
-        containers=CONTAINERS,
+        steps=config["loop"]["steps"],
     log:
         f"{R}/logs/loop/discrepancy.log",
     benchmark:
@@ -83,36 +107,122 @@ rule discrepancy:
         "../scripts/run_discrepancy.py"
 
 
+def round_discrepancy_file(k):
+    """The discrepancy of the runs that round k starts from: round k - 1's, or for round 1 the
+    verification at the root."""
+    return f"{LOOP}/discrepancy.json" if k == 1 else f"{LOOP}/round{k}/discrepancy.json"
+
+
+def recalibrate_inputs(wildcards):
+    """Round 1 starts from the loop's discrepancy at the root; round k from the discrepancy of
+    round k - 1's runs."""
+    k = int(wildcards.round)
+    if k == 1:
+        return {"root": f"{LOOP}/root.json", "discrepancy": f"{LOOP}/discrepancy.json"}
+    return {"root": f"{LOOP}/root.json", "discrepancy": round_discrepancy_file(k),
+            "previous": f"{LOOP}/round{k - 1}/recalibration.json",
+            "before": round_discrepancy_file(k - 1)}
+
+
+# Round k: the chosen effect added (round 1) or its strength and mu_s, mu_r moved by one more
+# Gauss-Newton step from round k - 1's runs; the runs that check it follow (stage "after").
 checkpoint recalibrate:
     input:
-        root=f"{LOOP}/root.json",
-        discrepancy=f"{LOOP}/discrepancy.json",
+        unpack(recalibrate_inputs),
+        engine=ancient(ENGINE),
     output:
-        recalibration=f"{LOOP}/recalibration.json",
-        recalibration_m=m(f"{LOOP}/recalibration.json"),
-        design=f"{LOOP}/after_design.csv",
-        design_m=m(f"{LOOP}/after_design.csv"),
+        recalibration=f"{LOOP}/round{{round}}/recalibration.json",
+        recalibration_m=m(f"{LOOP}/round{{round}}/recalibration.json"),
+        design=f"{LOOP}/round{{round}}/design.csv",
+        design_m=m(f"{LOOP}/round{{round}}/design.csv"),
     params:
         variety=config["variety"],
         containers=CONTAINERS,
         replicates=config["loop"]["after_replicates"],
+        rounds=config["loop"]["rounds"],
+        engine=ENGINE,
+        engine_sha256=ENGINE_SHA256,
     log:
-        f"{R}/logs/loop/recalibrate.log",
+        f"{R}/logs/loop/round{{round}}/recalibrate.log",
     benchmark:
-        f"{R}/benchmarks/loop/recalibrate.tsv"
+        f"{R}/benchmarks/loop/round{{round}}/recalibrate.tsv"
     resources:
         **res("recalibrate"),
     script:
         "../scripts/write_recalibration.py"
 
 
+# The runs of round k as `repose discrepancy` reads a verification.
+rule round_runs:
+    input:
+        design=f"{LOOP}/round{{round}}/design.csv",
+        measurements=lambda wc: run_files("after", "measurement.json", after_design(wc.round)),
+    output:
+        table=f"{LOOP}/round{{round}}/runs.csv",
+        table_m=m(f"{LOOP}/round{{round}}/runs.csv"),
+    log:
+        f"{R}/logs/loop/round{{round}}/runs.log",
+    benchmark:
+        f"{R}/benchmarks/loop/round{{round}}/runs.tsv"
+    resources:
+        **res("loop_tables"),
+    script:
+        "../scripts/write_round_runs.py"
+
+
+def previous_round(wildcards):
+    return f"{LOOP}/round{int(wildcards.round) - 1}"
+
+
+# Round k >= 2: the residual of round k - 1's runs, with the chosen effect as the only
+# candidate, gives the next step.
+rule round_discrepancy:
+    input:
+        root=f"{LOOP}/root.json",
+        previous=lambda wc: f"{previous_round(wc)}/recalibration.json",
+        measured=MEASURED,
+        verify=lambda wc: f"{previous_round(wc)}/runs.csv",
+        sensitivity=f"{LOOP}/sensitivity.csv",
+        fits=loop_fits,
+        engine=ancient(ENGINE),
+    output:
+        discrepancy=f"{LOOP}/round{{round}}/discrepancy.json",
+        discrepancy_m=m(f"{LOOP}/round{{round}}/discrepancy.json"),
+        sensitivity=f"{LOOP}/round{{round}}/sensitivity.csv",
+        sensitivity_m=m(f"{LOOP}/round{{round}}/sensitivity.csv"),
+    params:
+        engine=ENGINE,
+        engine_sha256=ENGINE_SHA256,
+        alpha=config["loop"]["alpha"],
+        steps=config["loop"]["steps"],
+    log:
+        f"{R}/logs/loop/round{{round}}/discrepancy.log",
+    benchmark:
+        f"{R}/benchmarks/loop/round{{round}}/discrepancy.tsv"
+    resources:
+        **res("discrepancy"),
+    script:
+        "../scripts/run_discrepancy.py"
+
+
+def final_round_inputs(wildcards):
+    """Every round's recalibration (up to the one that stopped), its runs, and the discrepancy of
+    every set of runs (verification, then each round's): a round's step is kept only when its
+    runs fit the measured data better than those it started from."""
+    rounds = after_rounds()
+    return {
+        "recalibrations": [recalibration_file(k) for k in range(1, config["loop"]["rounds"] + 1)
+                           if k <= (rounds[-1] + 1 if rounds else 1)],
+        "round_runs": [f"{LOOP}/round{k}/runs.csv" for k in rounds],
+        "discrepancies": [round_discrepancy_file(k) for k in range(1, len(rounds) + 2)],
+    }
+
+
 rule loop_errors:
     input:
+        unpack(final_round_inputs),
         measured=MEASURED,
         verify=f"{LOOP}/verify.csv",
-        recalibration=f"{LOOP}/recalibration.json",
-        after_design=f"{LOOP}/after_design.csv",
-        after_measurements=lambda wc: run_files("after", "measurement.json", after_design()),
     output:
         table=f"{LOOP}/before_after.csv",
         table_m=m(f"{LOOP}/before_after.csv"),

@@ -50,7 +50,7 @@ rule collect_verification:
 def all_runs(name):
     def inputs(wildcards):
         return (run_files("runs", name, DESIGN) + run_files("verify", name, verify_design())
-                + run_files("loop", name, loop_design()) + run_files("after", name, after_design()))
+                + run_files("loop", name, loop_design()) + run_files("after", name, all_after_points()))
     return inputs
 
 
@@ -59,7 +59,7 @@ rule ledger:
         design=f"{R}/design.csv",
         verify_design=f"{R}/verify_design.csv",
         loop_design=f"{R}/loop/design.csv",
-        after_design=f"{R}/loop/after_design.csv",
+        after_designs=lambda wc: [f"{R}/loop/round{k}/design.csv" for k in after_rounds()],
         results=all_runs("result.h5"),
         measurements=all_runs("measurement.json"),
     output:

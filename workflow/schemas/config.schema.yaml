@@ -58,12 +58,17 @@ properties:
   loop:
     type: object
     additionalProperties: false
-    required: [alpha, pairs, after_replicates, steps, candidates]
+    required: [alpha, pairs, after_replicates, rounds, calibration_sensitivity, steps, candidates]
     properties:
       alpha: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      calibration_sensitivity:
+        enum: [surfaces, runs]
+        description: "sensitivities to mu_s, mu_r: gradients of surfaces fitted over the design runs, or finite-difference runs at the root"
       pairs: {type: integer, minimum: 2, maximum: 100,
               description: "common-seed pairs per container; at most verify.replicates"}
       after_replicates: {type: integer, minimum: 2, maximum: 100}
+      rounds: {type: integer, minimum: 1, maximum: 10,
+               description: "recalibration rounds at most: round 1 adds the effect, each later one is a Gauss-Newton step from the runs of the one before"}
       steps:
         type: object
         additionalProperties: false

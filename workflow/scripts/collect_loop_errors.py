@@ -1,6 +1,7 @@
 """Rule loop_errors: for every measured (container, observable), the error of the model before
-the loop (verification runs at its root) and after it (runs with the added effect), with
-uncertainties; and the summary the report and the tests read.
+the loop (verification runs at its root) and after it (the runs of the last recalibration round
+kept, with the added effect), with uncertainties; and the summary the report and the tests
+read, with every round's chi^2 and held-out error.
 
 error = simulated mean - measured mean, u = sqrt(s_sim^2/n_sim + s_meas^2/n_meas).
 The held-out observables are those the calibration did not use (all but analysis.response);
@@ -13,7 +14,6 @@ import statistics
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from loop_points import read_points  # noqa: E402
 from provenance import Job, atomic_output, write_json  # noqa: E402
 
 job = Job(snakemake)
@@ -41,11 +41,26 @@ def runs_table(path):
 
 
 before = runs_table(i.verify)
-after = {}
-for point, path in zip(read_points(i.after_design), i.after_measurements):
+round_tables = [runs_table(path) for path in i.round_runs]
+recalibrations = []
+for path in i.recalibrations:
     with open(path) as f:
-        for k, v in json.load(f)["observables"].items():
-            after.setdefault((point["container"], k), []).append(v["value"])
+        recalibrations.append(json.load(f))
+# chi2[0]: the verification at the root; chi2[k]: round k's runs. Round k is kept when its runs
+# fit better than those of the last kept model (Gauss-Newton with the step accepted only when
+# the objective falls); the model after the loop is the last one kept.
+chi2 = []
+for path in i.discrepancies:
+    with open(path) as f:
+        chi2.append(json.load(f)["chi_square"]["at_root"]["value"])
+kept, best = None, chi2[0]
+for k in range(1, len(round_tables) + 1):
+    if chi2[k] < best:
+        kept, best = k, chi2[k]
+    else:
+        break
+final = kept or (1 if round_tables else None)
+after = round_tables[final - 1] if final else {}
 
 
 def stats(values):
@@ -59,20 +74,29 @@ def nan_to_none(x):
     return None if isinstance(x, float) and not math.isfinite(x) else x
 
 
-rows = []
-for key in sorted(measured):
-    mn, mm, ms = stats(measured[key])
-    row = {"container": key[0], "observable": key[1], "unit": units[key],
-           "role": "calibrated" if key[1] == p.response else "held-out",
-           "measured_n": mn, "measured_mean": mm, "measured_sd": ms}
-    for label, table in (("before", before), ("after", after)):
-        n, mean, sd = stats(table.get(key, []))
-        err = mean - mm
-        u = math.sqrt(sd * sd / n + ms * ms / mn) if n > 1 and mn > 1 else float("nan")
-        row.update({f"{label}_n": n, f"{label}_mean": mean, f"{label}_sd": sd,
-                    f"{label}_error": err, f"{label}_error_u": u,
-                    f"{label}_normalised": err / ms if ms > 0 else float("nan")})
-    rows.append(row)
+def error_columns(label, table, key, mn, mm, ms):
+    n, mean, sd = stats(table.get(key, []))
+    err = mean - mm
+    u = math.sqrt(sd * sd / n + ms * ms / mn) if n > 1 and mn > 1 else float("nan")
+    return {f"{label}_n": n, f"{label}_mean": mean, f"{label}_sd": sd,
+            f"{label}_error": err, f"{label}_error_u": u,
+            f"{label}_normalised": err / ms if ms > 0 else float("nan")}
+
+
+def error_rows(after_table):
+    rows = []
+    for key in sorted(measured):
+        mn, mm, ms = stats(measured[key])
+        row = {"container": key[0], "observable": key[1], "unit": units[key],
+               "role": "calibrated" if key[1] == p.response else "held-out",
+               "measured_n": mn, "measured_mean": mm, "measured_sd": ms}
+        row.update(error_columns("before", before, key, mn, mm, ms))
+        row.update(error_columns("after", after_table, key, mn, mm, ms))
+        rows.append(row)
+    return rows
+
+
+rows = error_rows(after)
 
 cols = list(rows[0].keys()) if rows else ["container", "observable"]
 with atomic_output(snakemake.output.table) as f:
@@ -81,17 +105,28 @@ with atomic_output(snakemake.output.table) as f:
     w.writerows(rows)
 
 
-def rms(label, role):
-    z = [r[f"{label}_normalised"] for r in rows if r["role"] == role
+def rms(label, role, table_rows=None):
+    z = [r[f"{label}_normalised"] for r in (table_rows or rows) if r["role"] == role
          and math.isfinite(r[f"{label}_normalised"])]
     return math.sqrt(statistics.fmean([v * v for v in z])) if z else float("nan")
 
 
-with open(i.recalibration) as f:
-    rec = json.load(f)
+rec = recalibrations[final - 1] if final else recalibrations[0]
 summary = {"outcome": rec["outcome"], "verdict": rec["verdict"], "chosen": rec["chosen"],
            "added": rec["added"], "clamped": rec["clamped"], "root": rec["root"],
-           "held_out": [f"{r['container']}/{r['observable']}" for r in rows if r["role"] == "held-out"]}
+           "held_out": [f"{r['container']}/{r['observable']}" for r in rows if r["role"] == "held-out"],
+           "final_round": final, "kept_round": kept, "chi_square_at_root": chi2[0],
+           "rounds": []}
+for r, table in zip(recalibrations, round_tables + [None]):
+    k = r["round"]
+    entry = {"round": k, "start": r["start"], "added": r["added"],
+             "clamped": r["clamped"], "stopped": r["stopped"], "residual_here": r["residual_here"],
+             "chi_square_of_runs": chi2[k] if table is not None else None,
+             "kept": kept is not None and k <= kept}
+    if table is not None and r["added"]:
+        entry["held_out_rms_normalised_error"] = nan_to_none(rms("after", "held-out",
+                                                                 error_rows(table)))
+    summary["rounds"].append(entry)
 for role in ("held-out", "calibrated"):
     b = rms("before", role)
     a = rms("after", role) if rec["added"] else b

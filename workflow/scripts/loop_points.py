@@ -5,9 +5,10 @@ time, each paired with a verification run of that root by sharing its seed (comm
 numbers: the pair differs only by the step, so the difference is the sensitivity, not the
 scatter between seeds). Run ids: ``<container>-root<g>-<parameter>-<replicate>``.
 
-Runs after recalibration (stage "after") sit at the recalibrated point with the chosen effect
-on. They are a fresh check, so their seeds are new: ``seed_for`` of the container with an
-"after" suffix. Run ids: ``<container>-after-<replicate>``.
+Runs after recalibration (stage "after") sit at the point that round ``k`` of recalibration
+reached, with the chosen effect on. They are a fresh check, so their seeds are new:
+``seed_for`` of the container with an "after<k>" suffix. Run ids:
+``<container>-after<k>-<replicate>``.
 
 ``effects`` is the run's ``repose prepare --effect`` list as "name=value" joined by ";".
 """
@@ -43,16 +44,17 @@ def sensitivity_points(variety, root, containers, pairs, steps, candidates):
     return points
 
 
-def after_points(variety, point, containers, replicates):
-    """point: {"x1", "x2", "effects"} after recalibration."""
+def after_points(variety, point, containers, replicates, round_):
+    """point: {"x1", "x2", "effects"} after round ``round_`` of recalibration."""
     points = []
     for container in containers:
         for rep in range(1, replicates + 1):
             points.append({
-                "run_id": f"{container}-after-{rep}", "stage": "after", "container": container,
+                "run_id": f"{container}-after{round_}-{rep}", "stage": "after",
+                "container": container,
                 "static_friction": point["x1"], "rolling_friction": point["x2"],
-                "replicate": rep, "seed": seed_for(variety, container + "|after", point["x1"],
-                                                   point["x2"], rep),
+                "replicate": rep, "seed": seed_for(variety, f"{container}|after{round_}",
+                                                   point["x1"], point["x2"], rep),
                 "root_group": point["group"], "parameter": "", "delta": "",
                 "effects": point["effects"],
             })
@@ -70,6 +72,15 @@ def synthetic_points(variety, case, containers):
              "seed": seed_for(f"{variety}|synthetic|{case['name']}", container, x1, x2, rep),
              "root_group": "", "parameter": "", "delta": "", "effects": effects}
             for container in containers for rep in range(1, case["replicates"] + 1)]
+
+
+def after_round(run_id):
+    """The recalibration round of an "after" run id."""
+    import re
+    m = re.search(r"-after(\d+)-\d+$", run_id)
+    if not m:
+        raise ValueError(f"'{run_id}' is not an after-run id (<container>-after<k>-<replicate>)")
+    return int(m.group(1))
 
 
 def read_points(path):

@@ -16,10 +16,15 @@ def loop_section(discrepancy, before_after, summary, root_choice):
     out = [f"<p class={cls}><strong>{html.escape(dec['outcome'])}</strong>: "
            f"{html.escape(dec['verdict'])}</p>"]
     root = s["root"]
+    what = ("the admissible root whose verification is closest to the measured means"
+            if root_choice.get("kind", "root") == "root" else
+            "no root group was admissible: the admissible point where the fitted surfaces come "
+            "closest to the measured angles")
     out.append(f"<p class=note>At root group {root['group']} (μs {root['x1']:.4f}, μr "
-               f"{root['x2']:.4f}), the admissible root whose verification is closest to the "
-               "measured means. Residual = measured − simulated mean; se from both sides' "
-               "replicates.</p>")
+               f"{root['x2']:.4f}), {what}. Residual = measured − simulated mean; se from both "
+               "sides' replicates. Sensitivities to μs, μr: "
+               + html.escape(", ".join(sorted({c["method"] for c in d.get("calibration", [])}))
+                             or "none") + ".</p>")
     rows = [[r["container"], r["observable"], r["unit"],
              f"{fmt(r['measured']['mean'], 4)} ± {fmt(r['measured']['sd'], 4)} ({r['measured']['n']})",
              f"{fmt(r['simulated']['mean'], 4)} ± {fmt(r['simulated']['sd'], 4)} ({r['simulated']['n']})",
@@ -67,6 +72,26 @@ def loop_section(discrepancy, before_after, summary, root_choice):
                    f"{a['rolling_friction_se']:.2g}"
                    + (f"; clamped: {html.escape(str(s['clamped']))}" if s["clamped"] else "")
                    + "</p>")
+    rounds = s.get("rounds", [])
+    if rounds:
+        def point(p):
+            return f"({p['x1']:.4f}, {p['x2']:.4f}, {p['theta']:.4g})"
+
+        rows = [[r["round"], point(r["start"]),
+                 point({"x1": r["added"]["static_friction"], "x2": r["added"]["rolling_friction"],
+                        "theta": r["added"]["theta"]}) if r["added"] else "–",
+                 fmt(r.get("chi_square_of_runs")), fmt(r.get("held_out_rms_normalised_error")),
+                 "yes" if r.get("kept") else ("–" if r["added"] is None else "no"),
+                 html.escape(r["stopped"] or "")] for r in rounds]
+        out.append("<h3>Recalibration rounds</h3>" + table(
+            ["round", "from (μs, μr, θ)", "to (μs, μr, θ)", "χ² of its runs",
+             "held-out RMS error / sd", "kept", "stopped"], rows, left=0)
+            + f"<p class=note>χ² of the verification at the root: {fmt(s.get('chi_square_at_root'))}. "
+              "Round 1 adds the effect; each later round is one more Gauss–Newton step from the "
+              "runs of the round before, with the same sensitivities. A round is kept only when "
+              "its runs fit the measured data better (lower χ², nothing refitted) than the last "
+              "model kept; the rounds stop at a step that made the fit worse or at a residual "
+              "within noise. The errors below are the last kept round's.</p>")
     rows = [[r["container"], r["observable"], r["role"],
              f"{fmt(r['measured_mean'], 4)} ± {fmt(r['measured_sd'], 4)}",
              f"{fmt(r['before_error'], 4)} ± {fmt(r['before_error_u'], 4)}",

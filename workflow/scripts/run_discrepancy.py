@@ -1,25 +1,51 @@
-"""Rule discrepancy: `repose discrepancy` on the verification at the loop's root, with the
-sensitivities when there are any and the fitted surfaces for the error split."""
+"""Rules discrepancy and round_discrepancy: `repose discrepancy` on the runs at the loop's
+current point, with the sensitivities when there are any and the fitted surfaces (for the
+error split, and with loop.calibration_sensitivity "surfaces" for the sensitivities to mu_s,
+mu_r).
+
+discrepancy: the verification at the root, every candidate. round_discrepancy (round k >= 2):
+the runs of round k - 1 at the point it reached, with the chosen effect already on; its
+sensitivity rows are the only candidate, so the augmented fit is the next step."""
 import csv
 import json
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from provenance import Job  # noqa: E402
+from provenance import Job, atomic_output  # noqa: E402
 
 job = Job(snakemake)
 p, i = snakemake.params, snakemake.input
 with open(i.root) as f:
     root = json.load(f)
+point = (root["x1"], root["x2"])
+sensitivity = i.sensitivity
+if "previous" in i.keys():
+    with open(i.previous) as f:
+        added = json.load(f)["added"]
+    point = (added["static_friction"], added["rolling_friction"])
+    with open(i.sensitivity) as f:
+        rows = list(csv.reader(f))
+    keep = [r for r in rows[1:]
+            if r[0] in ("base", "static_friction", "rolling_friction", added["effect"])]
+    sensitivity = snakemake.output.sensitivity
+    with atomic_output(sensitivity) as f:
+        csv.writer(f, lineterminator="\n").writerows([rows[0]] + keep)
 cmd = [p.engine, "discrepancy", "--measured", i.measured, "--verification", i.verify,
-       "--root", f"{root['x1']!r},{root['x2']!r}", "--alpha", repr(p.alpha),
+       "--root", f"{point[0]!r},{point[1]!r}", "--alpha", repr(p.alpha),
        "--out", snakemake.output.discrepancy]
-with open(i.sensitivity) as f:
-    if len(list(csv.reader(f))) > 1:
-        cmd += ["--sensitivity", i.sensitivity]
-    else:  # no sensitivity runs: the root still absorbed the calibrated observables
-        cmd += ["--calibrated", str(root["calibration_parameters"])]
-for name, fit in zip(p.containers, i.fits):
-    cmd += ["--fit", f"{name}={fit}"]
+with open(sensitivity) as f:
+    has_runs = len(list(csv.reader(f))) > 1
+if not root["testable"]:  # the root still absorbed the calibrated observables
+    cmd += ["--calibrated", str(root["calibration_parameters"])]
+else:
+    if has_runs:
+        cmd += ["--sensitivity", sensitivity]
+    if root["calibration_sensitivity"] == "surfaces":
+        steps = p.steps
+        cmd += ["--fit-sensitivity", f"{steps['static_friction']!r},{steps['rolling_friction']!r}"]
+for fit in i.fits:
+    with open(fit) as f:
+        container = json.load(f)["container"]
+    cmd += ["--fit", f"{container}={fit}"]
 job.log.run(cmd)
 job.finish()

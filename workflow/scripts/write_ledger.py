@@ -24,7 +24,7 @@ def attr(meta, key):
 job = Job(snakemake)
 points = []
 i = snakemake.input
-for table in (i.design, i.verify_design, i.loop_design, i.after_design):
+for table in [i.design, i.verify_design, i.loop_design] + list(i.after_designs):
     with open(table) as f:
         points += list(csv.DictReader(f))
 if not (len(points) == len(i.results) == len(i.measurements)):

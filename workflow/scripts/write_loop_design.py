@@ -42,12 +42,16 @@ if not groups:
 scores = {g: badness(g) for g in groups}
 best = min(groups, key=lambda g: (scores[g], g))
 root = {"group": best, "x1": float(roots[best - 1]["x1"]), "x2": float(roots[best - 1]["x2"]),
+        "kind": roots[best - 1].get("kind", "root"),
         "verification_chi_square": scores,
         "measured_pairs": [list(k) for k in measured_pairs],
         "calibration_parameters": len(p.steps)}
 testable = len(measured_pairs) > len(p.steps)
 root["testable"] = testable
-points = sensitivity_points(p.variety, root, p.containers, p.pairs, p.steps, p.candidates) \
+# With calibration sensitivities from the design's surfaces, only the candidates need runs.
+steps = p.steps if p.calibration_sensitivity == "runs" else {}
+root["calibration_sensitivity"] = p.calibration_sensitivity
+points = sensitivity_points(p.variety, root, p.containers, p.pairs, steps, p.candidates) \
     if testable else []
 root["why_no_sensitivities"] = "" if testable else (
     f"the measured data hold {len(measured_pairs)} (container, observable) pairs, no more than "

@@ -1,44 +1,107 @@
-"""Checkpoint recalibrate: add the effect `repose discrepancy` chose, with the calibration
-parameters it refitted alongside, and lay out the runs that check the repaired model.
+"""Checkpoint recalibrate, round k: move the model and lay out the runs that check it.
 
-Nothing chosen (residual within noise, untestable, not identifiable, unexplained): nothing is
-added and no runs follow; the report says why. Chosen: the augmented fit's changes, added to the
-root: mu_s + d_mu_s, mu_r + d_mu_r, effect theta. A value outside what the engine accepts is
-clamped to its bound, and the clamp is recorded: the linear refit is only a step, not a law."""
+Round 1 adds the effect `repose discrepancy` chose at the root, with the calibration
+parameters it refitted alongside: mu_s + d_mu_s, mu_r + d_mu_r, effect theta. Nothing chosen
+(residual within noise, untestable, not identifiable, unexplained): nothing is added, no runs
+follow, and the report says why.
+
+Round k >= 2 is one more Gauss-Newton step from round k - 1's runs, with the same
+sensitivities: the linear refit is only a step, and a granular flow's response to mu_s is not
+linear over the distance the first step may have to go. The rounds stop early, adding nothing,
+when round k - 1's step made the fit worse (its runs' chi^2 against the measured data, nothing
+refitted, is no lower than that of the runs it started from), when round k - 1's residual is
+within noise as it stands, or when the effect is no longer identifiable there.
+
+A value outside what the engine accepts (`repose effects`) is clamped to its bound, just inside
+an exclusive one, and the clamp is recorded."""
 import csv
 import json
+import subprocess
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
 from loop_points import LOOP_FIELDS, after_points  # noqa: E402
 from provenance import Job, atomic_output, write_json  # noqa: E402
 
-# Lower bounds of each effect's theta (repose prepare --effect refuses values beyond them).
-THETA_MIN = {"size_std": 0.0, "cohesion": 0.0, "wall_static_friction": -0.9,
-             "wall_rolling_friction": -0.9, "aspect_scale": -0.4, "stiffness_scale": -3.0}
-THETA_MAX = {"size_std": 0.33, "stiffness_scale": 1.0}
+
+
+def theta_bounds(engine, name):
+    """(lower, upper) that `repose prepare --effect name=theta` accepts, exclusive bounds moved
+    just inside; None where unbounded."""
+    listed = json.loads(subprocess.run([engine, "effects"], check=True, capture_output=True,
+                                       text=True).stdout)
+    e = next((e for e in listed if e["name"] == name), None)
+    if e is None:
+        sys.exit(f"recalibrate: the engine knows no effect '{name}' (repose effects)")
+
+    def inside(bound, inclusive, direction):
+        if bound is None or inclusive:
+            return bound
+        return bound + direction * 1e-6 * max(1.0, abs(bound))
+
+    return inside(e["lower"], e["lower_inclusive"], +1), inside(e["upper"], e["upper_inclusive"], -1)
+
+
+
+
+def chi_square_of(path):
+    """chi^2 of a set of runs against the measured data as they stand (nothing refitted)."""
+    with open(path) as f:
+        return json.load(f)["chi_square"]["at_root"]["value"]
+
+
+def worse(discrepancy, before_path):
+    return discrepancy["chi_square"]["at_root"]["value"] >= chi_square_of(before_path)
+
 
 job = Job(snakemake)
 p, i = snakemake.params, snakemake.input
+k = int(snakemake.wildcards.round)
 with open(i.root) as f:
     root = json.load(f)
 with open(i.discrepancy) as f:
     d = json.load(f)
 decision = d["decision"]
-rec = {"outcome": decision["outcome"], "verdict": decision["verdict"], "chosen": decision["chosen"],
-       "root": {"group": root["group"], "x1": root["x1"], "x2": root["x2"]}, "added": None,
-       "clamped": []}
+previous = None
+if k > 1:
+    with open(i.previous) as f:
+        previous = json.load(f)
+    start = {"x1": previous["added"]["static_friction"],
+             "x2": previous["added"]["rolling_friction"],
+             "effect": previous["added"]["effect"], "theta": previous["added"]["theta"]}
+else:
+    start = {"x1": root["x1"], "x2": root["x2"], "effect": decision["chosen"], "theta": 0.0}
+rec = {"round": k, "rounds": p.rounds,
+       "outcome": previous["outcome"] if previous else decision["outcome"],
+       "verdict": previous["verdict"] if previous else decision["verdict"],
+       "chosen": start["effect"],
+       "root": {"group": root["group"], "x1": root["x1"], "x2": root["x2"]},
+       "start": start, "residual_here": decision["verdict"], "added": None, "clamped": [],
+       "stopped": None}
+cand = next((c for c in d["candidates"] if c["parameter"] == start["effect"]), None) \
+    if start["effect"] else None
+if k == 1 and not decision["chosen"]:
+    rec["stopped"] = "nothing chosen"
+elif k > 1 and worse(d, i.before):
+    rec["stopped"] = (f"round {k - 1}'s step made the fit worse: chi2 of its runs "
+                      f"{d['chi_square']['at_root']['value']:.3g} against "
+                      f"{chi_square_of(i.before):.3g} of the runs it started from")
+elif k > 1 and (d["chi_square"]["at_root"]["p"] or 0.0) >= d["inputs"]["alpha"]:
+    at = d["chi_square"]["at_root"]
+    rec["stopped"] = (f"round {k - 1}'s residual is within noise as it stands: chi2 = "
+                      f"{at['value']:.3g} on {at['dof']} dof, p = {at['p']:.3g}")
+elif cand is None or not cand.get("augmented"):
+    rec["stopped"] = f"'{start['effect']}' is not identifiable at round {k - 1}'s point"
 points = []
-if decision["chosen"]:
-    cand = next(c for c in d["candidates"] if c["parameter"] == decision["chosen"])
+if rec["stopped"] is None:
     change = {q["parameter"]: q for q in cand["augmented"]["parameters"]}
-    x1 = root["x1"] + change["static_friction"]["change"]
-    x2 = root["x2"] + change["rolling_friction"]["change"]
-    name = decision["chosen"]
-    theta = change[name]["change"]
+    name = start["effect"]
+    x1 = start["x1"] + change["static_friction"]["change"]
+    x2 = start["x2"] + change["rolling_friction"]["change"]
+    theta = start["theta"] + change[name]["change"]
     if name == "rolling_model_epsd":
         theta = 1.0 if theta >= 0.5 else 0.0  # a switch: on or off
-    lo, hi = THETA_MIN.get(name), THETA_MAX.get(name)
+    lo, hi = theta_bounds(p.engine, name)
     for label, value, bound, clamp in (("static_friction", x1, 0.0, max),
                                        ("rolling_friction", x2, 0.0, max),
                                        (name, theta, lo, max), (name, theta, hi, min)):
@@ -51,11 +114,12 @@ if decision["chosen"]:
                     "static_friction": x1, "static_friction_se": change["static_friction"]["change_se"],
                     "rolling_friction": x2, "rolling_friction_se": change["rolling_friction"]["change_se"]}
     points = after_points(p.variety, {"group": root["group"], "x1": x1, "x2": x2,
-                                      "effects": f"{name}={theta!r}"}, p.containers, p.replicates)
+                                      "effects": f"{name}={theta!r}"}, p.containers,
+                          p.replicates, k)
 write_json(snakemake.output.recalibration, rec)
 with atomic_output(snakemake.output.design) as f:
     w = csv.DictWriter(f, fieldnames=LOOP_FIELDS, lineterminator="\n")
     w.writeheader()
     w.writerows(points)
-job.log(f"{decision['outcome']}: {decision['verdict']}; {len(points)} runs after recalibration")
+job.log(f"round {k}: {rec['stopped'] or 'moved'}; {decision['verdict']}; {len(points)} runs")
 job.finish()

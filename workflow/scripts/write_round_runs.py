@@ -1,0 +1,27 @@
+"""Rule round_runs: the runs of one recalibration round, wide, in the form `repose discrepancy`
+reads a verification (container, replicate, seed, one column per observable; a blank cell:
+the observable does not exist for that run)."""
+import csv
+import json
+import sys
+
+sys.path.insert(0, snakemake.scriptdir)
+from loop_points import read_points  # noqa: E402
+from provenance import Job, atomic_output  # noqa: E402
+
+job = Job(snakemake)
+rows = []
+for point, path in zip(read_points(snakemake.input.design), snakemake.input.measurements):
+    if f"/{point['run_id']}/" not in path:
+        sys.exit(f"round_runs: run {point['run_id']} and file {path} disagree")
+    with open(path) as f:
+        rows.append((point, {k: v["value"] for k, v in json.load(f)["observables"].items()}))
+names = sorted({k for _, obs in rows for k in obs})
+with atomic_output(snakemake.output.table) as f:
+    w = csv.writer(f, lineterminator="\n")
+    w.writerow(["container", "replicate", "seed"] + names)
+    for q, obs in rows:
+        w.writerow([q["container"], q["replicate"], q["seed"]]
+                   + [repr(obs[k]) if k in obs else "" for k in names])
+job.log(f"round {snakemake.wildcards.round}: {len(rows)} runs, observables {', '.join(names)}")
+job.finish()
