@@ -1,56 +1,21 @@
 // `repose fit` and `repose solve` run as a user would, on files written to a temporary folder.
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "paper_tables.hpp"
+#include "support/cli_workdir.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
 
-struct Run {
-  int exit_code;
-  std::string out, err;
-};
-
-class Workdir {
- public:
-  explicit Workdir(const std::string& tag)
-      : dir_(fs::temp_directory_path() / ("repose_cli_" + tag + "_" + std::to_string(::getpid()))) {
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  ~Workdir() { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  void write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name) << text;
-  }
-  std::string read(const std::string& name) const {
-    std::ifstream in(dir_ / name);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-  Run repose(const std::string& args) const {
-    const std::string cmd = std::string("'") + REPOSE_BINARY + "' " + args + " >'" +
-                            path("stdout") + "' 2>'" + path("stderr") + "'";
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read("stdout"), read("stderr")};
-  }
-
- private:
-  fs::path dir_;
-};
+using cli::Run;
+using cli::Workdir;
 
 // Table 4 as the workflow's tidy wide table: one box run per row, the cylinder's four flanks as
 // four replicates, plus a second observable to show that --response picks the column.

@@ -13,7 +13,7 @@
 #include <gsl/gsl_cdf.h>
 #include <nlohmann/json.hpp>
 
-#include "cli_workdir.hpp"
+#include "support/cli_workdir.hpp"
 
 using nlohmann::json;
 

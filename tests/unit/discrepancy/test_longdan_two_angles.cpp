@@ -10,7 +10,7 @@
 #include <gsl/gsl_cdf.h>
 #include <nlohmann/json.hpp>
 
-#include "cli_workdir.hpp"
+#include "support/cli_workdir.hpp"
 #include "repose/analysis/csv_table.hpp"
 #include "repose/analysis/quadratic_surface.hpp"
 

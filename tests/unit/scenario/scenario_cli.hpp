@@ -1,15 +1,13 @@
 // Shared helpers of the scenario tests: run the built `repose` and capture its stderr.
 #pragma once
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
+
+#include "support/cli_workdir.hpp"
 
 namespace scenario_test {
 
@@ -21,12 +19,6 @@ inline const fs::path kTiny = fs::path(REPOSE_TEST_DATA) / "varieties" / "tiny";
 inline const fs::path kBox = kData / "containers" / "acrylic_box.json";
 inline const fs::path kCylinder = kData / "containers" / "aluminium_cylinder.json";
 
-struct CliResult {
-  int rc;
-  std::string err;
-  std::string out;
-};
-
 inline fs::path scratch(const std::string& tag) {
   const fs::path d =
       fs::temp_directory_path() / ("repose_scenario_" + std::to_string(::getpid())) / tag;
@@ -35,19 +27,8 @@ inline fs::path scratch(const std::string& tag) {
   return d;
 }
 
-inline std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-inline CliResult repose_cli(const std::string& args, const fs::path& dir) {
-  const fs::path err = dir / "stderr.txt", out = dir / "stdout.txt";
-  const std::string cmd =
-      std::string(REPOSE_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err), slurp(out)};
+inline cli::Run repose_cli(const std::string& args, const fs::path& dir) {
+  return cli::run_repose(args, dir);
 }
 
 // "prepare" with the centre design point and seed 7, plus `extra` arguments.

@@ -281,7 +281,7 @@ TEST_CASE("prepare --effect on the command line: recorded, before --set, listed 
                                   "--effect cohesion=100 --effect stiffness_scale=-1 "
                                   "--effect rolling_model_epsd=1 --set rolling_model=cdt"),
                      d)
-              .rc == 0);
+              .exit_code == 0);
   const json j = load_json(out);
   CHECK(j["source"]["effects"] ==
         json{{"cohesion", 100.0}, {"stiffness_scale", -1.0}, {"rolling_model_epsd", 1.0}});
@@ -302,12 +302,12 @@ TEST_CASE("prepare --effect on the command line: recorded, before --set, listed 
     fs::remove(out);
     const auto r = repose_cli(prepare_args(kTiny, kBox, out, b.args), d);
     INFO(b.args << ": " << r.err);
-    CHECK(r.rc == 2);
+    CHECK(r.exit_code == 2);
     CHECK(r.err.find(b.says) != std::string::npos);
     CHECK_FALSE(fs::exists(out));
   }
   const auto help = repose_cli("prepare", d);  // no arguments: the help on stderr
-  CHECK(help.rc == 2);
+  CHECK(help.exit_code == 2);
   for (const auto& e : repose::scenario::effects())
     CHECK(help.err.find(e.name) != std::string::npos);
 }
@@ -333,7 +333,7 @@ TEST_CASE("effects: the bounds of theta, in messages, in contains() and in `repo
 
   const auto d = scratch("effects_list");
   const auto r = repose_cli("effects", d);
-  REQUIRE(r.rc == 0);
+  REQUIRE(r.exit_code == 0);
   const json list = json::parse(r.out);
   REQUIRE(list.size() == repose::scenario::effects().size());
   for (const auto& e : list) {

@@ -24,7 +24,7 @@ TEST_CASE("prepare: the box run file loads with the factors, templates, walls an
   const auto out = d / "run.json";
   const auto r = repose_cli(prepare_args(kLongdan, kBox, out), d);
   INFO(r.err);
-  REQUIRE(r.rc == 0);
+  REQUIRE(r.exit_code == 0);
   const auto spec = repose::load_run_file(out);
   CHECK(spec.seed == 7);
   CHECK(spec.templates.size() == 5);
@@ -62,13 +62,13 @@ TEST_CASE("prepare: the cylinder stands on an aluminium floor and is lifted",
   const auto out = d / "run.json";
   const auto r = repose_cli(prepare_args(kLongdan, kCylinder, out, "--seed 3"), d);
   // --seed twice is an error: the interface never silently picks one.
-  CHECK(r.rc == 2);
+  CHECK(r.exit_code == 2);
   CHECK(r.err.find("--seed") != std::string::npos);
   REQUIRE(repose_cli(
               "prepare --variety " + kLongdan.string() + " --container " + kCylinder.string() +
                   " --static-friction 0.1 --rolling-friction 0.09 --seed 3 --out " + out.string(),
               d)
-              .rc == 0);
+              .exit_code == 0);
   const auto spec = repose::load_run_file(out);
   REQUIRE(spec.walls.size() == 2);
   CHECK(spec.walls[1].type == repose::WallType::kCylinder);
@@ -88,7 +88,7 @@ TEST_CASE("prepare --set replaces one field; unknown paths and wrong kinds are e
                                   "--set time.stiffness_scale=0.001 --set insertions.0.count=120 "
                                   "--set name=trial"),
                      d)
-              .rc == 0);
+              .exit_code == 0);
   const auto spec = repose::load_run_file(out);
   CHECK(spec.stiffness_scale == Approx(0.001));
   CHECK(spec.insertions[0].count == 120);
@@ -106,7 +106,7 @@ TEST_CASE("prepare --set replaces one field; unknown paths and wrong kinds are e
     fs::remove(out);
     const auto r = repose_cli(prepare_args(kLongdan, kBox, out, "--set " + b.set), d);
     INFO(b.set << ": " << r.err);
-    CHECK(r.rc == 2);
+    CHECK(r.exit_code == 2);
     CHECK(r.err.find(b.says) != std::string::npos);
     CHECK_FALSE(fs::exists(out));
   }
@@ -145,12 +145,12 @@ TEST_CASE("prepare: a broken container is exit 2 naming the file and the field",
                                     " --engine " + (kData / "engine_defaults.json").string()),
                    d);
     INFO(c.tag << ": " << r.err);
-    CHECK(r.rc == 2);
+    CHECK(r.exit_code == 2);
     CHECK(r.err.find(file.string()) != std::string::npos);
     CHECK(r.err.find("'" + c.field + "'") != std::string::npos);
   }
   // A broken variety is reported by the variety loader, naming its file.
   const auto r = repose_cli(prepare_args(d, kBox, d / "run.json"), d);
-  CHECK(r.rc == 2);
+  CHECK(r.exit_code == 2);
   CHECK(r.err.find("variety.json") != std::string::npos);
 }

@@ -29,7 +29,7 @@ RunOutcome run_small(const fs::path& container, const std::string& sets, const f
                               "--materials " + (kData / "materials.json").string() + " " + sets),
                  d);
   INFO(r.err);
-  REQUIRE(r.rc == 0);
+  REQUIRE(r.exit_code == 0);
   const auto spec = repose::load_run_file(run);
   spdlog::set_level(spdlog::level::warn);
   RunOutcome o;

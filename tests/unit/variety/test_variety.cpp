@@ -12,6 +12,7 @@
 
 #include "repose/error.hpp"
 #include "repose/variety/variety.hpp"
+#include "support/cli_workdir.hpp"
 
 using namespace repose;
 using namespace repose::variety;
@@ -26,19 +27,8 @@ const fs::path kData = fs::path(REPOSE_SOURCE_DIR) / "data";
 const fs::path kLongdan = kData / "varieties" / "longdan5";
 const fs::path kMaterials = kData / "materials.json";
 
-struct CliResult {
-  int rc;
-  std::string err;
-};
-
-CliResult run_cli(const std::string& args, const fs::path& dir) {
-  const fs::path err = dir / "stderr.txt";
-  const std::string cmd = std::string(REPOSE_BINARY) + " " + args + " >/dev/null 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(err);
-  std::stringstream s;
-  s << in.rdbuf();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, s.str()};
+cli::Run run_cli(const std::string& args, const fs::path& dir) {
+  return cli::run_repose(args, dir);
 }
 
 json load(const fs::path& p) {
@@ -108,7 +98,7 @@ TEST_CASE("variety check CLI: longdan5 passes", "[variety][cli]") {
   const fs::path d = broken_copy("ok", [](const fs::path&) {});
   const auto r =
       run_cli("variety check " + kLongdan.string() + " --materials " + kMaterials.string(), d);
-  CHECK(r.rc == 0);
+  CHECK(r.exit_code == 0);
   CHECK(r.err.empty());
 }
 
@@ -173,7 +163,7 @@ TEST_CASE("variety check CLI: each broken variety exits 2 naming file and field"
     const auto r =
         run_cli("variety check " + d.string() + " --materials " + kMaterials.string(), d);
     INFO(r.err);
-    CHECK(r.rc == 2);
+    CHECK(r.exit_code == 2);
     CHECK(r.err.find((d / c.file).string()) != std::string::npos);
     if (!c.field.empty()) CHECK(r.err.find("field '" + c.field + "'") != std::string::npos);
     // The library raises the same error for the same folder.
@@ -196,7 +186,7 @@ TEST_CASE("shapes CLI: builds a template file, refuses an open mesh and bad size
       "shapes --class spheroid --size 0.009,0.008,0.006 --spheres 6 --volume 2.5e-7 --out " +
           (d / "s.json").string(),
       d);
-  REQUIRE(r.rc == 0);
+  REQUIRE(r.exit_code == 0);
   const json t = load(d / "s.json");
   CHECK(t["name"] == "spheroid");
   CHECK(t["material"] == "corn");
@@ -209,18 +199,18 @@ TEST_CASE("shapes CLI: builds a template file, refuses an open mesh and bad size
   r = run_cli(
       "shapes --stl " + (d / "open.stl").string() + " --spheres 5 --out " + (d / "o.json").string(),
       d);
-  CHECK(r.rc == 2);
+  CHECK(r.exit_code == 2);
   CHECK(r.err.find("not closed") != std::string::npos);
   CHECK_FALSE(fs::exists(d / "o.json"));
   r = run_cli(
       "shapes --class oblate --size 0.01,-0.009,0.004 --spheres 5 --out " + (d / "b.json").string(),
       d);
-  CHECK(r.rc == 2);
+  CHECK(r.exit_code == 2);
   CHECK(r.err.find("--size") != std::string::npos);
   r = run_cli(
       "shapes --class dent --size 0.01,0.009,0.004 --spheres 5 --out " + (d / "b.json").string(),
       d);
-  CHECK(r.rc == 2);
+  CHECK(r.exit_code == 2);
   CHECK(r.err.find("unknown shape class") != std::string::npos);
   fs::remove_all(d);
 }
