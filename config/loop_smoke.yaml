@@ -18,5 +18,5 @@ loop:
   steps: {static_friction: 0.15, rolling_friction: 0.03}
   candidates:
     - {effect: aspect_scale, step: 0.2}
-    - {effect: size_std, step: 0.15}
+    - {effect: size_std, step: 0.15, limit: 0.3}  # paper.yaml's limit
     - {effect: cohesion, step: 20000.0}

@@ -45,8 +45,11 @@ loop:
     static_friction: 0.1  # reported in, and for "runs" the finite-difference steps, large enough
     rolling_friction: 0.02  # to stand out of the replicate noise (~2-3 deg a run at full scale)
   candidates:           # effect and plausible step of its theta (repose prepare --effect); a
-                        # list, so that a config merged over this one replaces it whole
-    - {effect: size_std, step: 0.1}                # relative sd of the kernel size
+                        # list, so that a config merged over this one replaces it whole. An
+                        # optional limit: the largest |theta| a recalibration moves to.
+    # size_std: beyond 0.3 the engine's 3-sd truncation reaches kernels a tenth of their size,
+    # and the smallest kernel sets the time step (cost x10 and more).
+    - {effect: size_std, step: 0.1, limit: 0.3}    # relative sd of the kernel size
     - {effect: wall_static_friction, step: 0.5}    # kernel-wall mu_s x 1.5
     - {effect: wall_rolling_friction, step: 1.0}   # kernel-wall mu_r x 2
     - {effect: cohesion, step: 20000.0}            # J/m^3 linear cohesion (~0.3 kernel weight)

@@ -34,8 +34,10 @@ the resultant quartic in x1, and lists every real root group by x1 descending, e
 flags admissible (x1min < x1 < x1max, x2 >= x2min) and inside_design_box, the Jacobian and its
 condition number, and the covariance of (x1, x2) propagated from the fits' prediction variances
 and the measured targets' sd^2/n. A container's target is the mean of its rows in measured.csv
-for the observable, or a fixed --target NAME=VALUE (sd 0), which takes precedence.
-See docs/analysis.md.
+for the observable, or a fixed --target NAME=VALUE (sd 0), which takes precedence. When no
+group is both admissible and inside the design box, one more entry of kind "closest admissible
+point" is appended: where the surfaces come nearest both targets in the admissible part of the
+design box. See docs/analysis.md.
 )";
 
 struct Input {
@@ -184,9 +186,7 @@ int run_solve(const std::vector<std::string>& args) {
   const auto& b = inputs[1];
   const auto resultant = x2_resultant(a.surface, a.target.mean, b.surface, b.target.mean);
   auto roots = solve_surface_pair(a.surface, a.target, b.surface, b.target, options);
-  const bool none_admissible =
-      std::none_of(roots.begin(), roots.end(), [](const RootGroup& r) { return r.admissible; });
-  if (none_admissible) {
+  if (lacks_admissible_root_in_design_box(roots)) {
     if (auto closest = closest_admissible_point(a.surface, a.target, b.surface, b.target, options))
       roots.push_back(*closest);
   }
@@ -225,7 +225,7 @@ int run_solve(const std::vector<std::string>& args) {
              a.target.mean, b.container, b.target.mean);
   for (const auto& r : roots) {
     fmt::print("  x1 = {:.4f}  x2 = {:.4f}  {}{}{}  cond = {:.3g}\n", r.x[0], r.x[1],
-               r.exact ? "" : "closest admissible point (no admissible root), ",
+               r.exact ? "" : "closest admissible point (no admissible root in the design box), ",
                r.admissible ? "admissible" : "not admissible",
                r.inside_design_box ? ", inside design box" : "", r.condition_number);
   }

@@ -140,6 +140,7 @@ checkpoint recalibrate:
         containers=CONTAINERS,
         replicates=config["loop"]["after_replicates"],
         rounds=config["loop"]["rounds"],
+        limits={c["effect"]: c["limit"] for c in config["loop"]["candidates"] if "limit" in c},
         engine=ENGINE,
         engine_sha256=ENGINE_SHA256,
     log:

@@ -87,6 +87,8 @@ properties:
             effect: {enum: [size_std, wall_static_friction, wall_rolling_friction, cohesion,
                             rolling_model_epsd, aspect_scale, stiffness_scale]}
             step: {type: number, exclusiveMinimum: 0}
+            limit: {type: number, exclusiveMinimum: 0,
+                    description: "largest |theta| a recalibration moves to (clamped there, and the clamp recorded); without it only the engine's bounds hold"}
   synthetic:
     type: object
     description: "synthetic measured data with an undeclared effect (rules/synthetic.smk); optional"

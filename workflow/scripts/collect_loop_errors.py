@@ -1,6 +1,7 @@
 """Rule loop_errors: for every measured (container, observable), the error of the model before
 the loop (verification runs at its root) and after it (the runs of the last recalibration round
-kept, with the added effect), with uncertainties; and the summary the report and the tests
+kept, with the added effect; when not even round 1's runs fit better than the verification, the
+repair is rejected and the model after is the model before), with uncertainties; and the summary the report and the tests
 read, with every round's chi^2 and held-out error.
 
 error = simulated mean - measured mean, u = sqrt(s_sim^2/n_sim + s_meas^2/n_meas).
@@ -59,8 +60,9 @@ for k in range(1, len(round_tables) + 1):
         kept, best = k, chi2[k]
     else:
         break
-final = kept or (1 if round_tables else None)
-after = round_tables[final - 1] if final else {}
+final = kept
+rejected = bool(round_tables) and kept is None
+after = round_tables[kept - 1] if kept else before
 
 
 def stats(values):
@@ -111,9 +113,15 @@ def rms(label, role, table_rows=None):
     return math.sqrt(statistics.fmean([v * v for v in z])) if z else float("nan")
 
 
-rec = recalibrations[final - 1] if final else recalibrations[0]
-summary = {"outcome": rec["outcome"], "verdict": rec["verdict"], "chosen": rec["chosen"],
-           "added": rec["added"], "clamped": rec["clamped"], "root": rec["root"],
+rec = recalibrations[kept - 1] if kept else recalibrations[0]
+outcome, verdict, added = rec["outcome"], rec["verdict"], rec["added"]
+if rejected:
+    outcome, added = "repair rejected", None
+    verdict += (f" Repair rejected: the runs with '{rec['chosen']}' added fit the measured data "
+                f"no better than the model without it (chi2 {chi2[1]:.3g} against "
+                f"{chi2[0]:.3g}); the model is left unchanged.")
+summary = {"outcome": outcome, "verdict": verdict, "chosen": rec["chosen"],
+           "added": added, "clamped": rec["clamped"], "root": rec["root"],
            "held_out": [f"{r['container']}/{r['observable']}" for r in rows if r["role"] == "held-out"],
            "final_round": final, "kept_round": kept, "chi_square_at_root": chi2[0],
            "rounds": []}
@@ -129,11 +137,11 @@ for r, table in zip(recalibrations, round_tables + [None]):
     summary["rounds"].append(entry)
 for role in ("held-out", "calibrated"):
     b = rms("before", role)
-    a = rms("after", role) if rec["added"] else b
+    a = rms("after", role) if added else b
     summary[role.replace("-", "_") + "_rms_normalised_error"] = {
         "before": nan_to_none(b), "after": nan_to_none(a),
         "ratio": nan_to_none(a / b) if b and math.isfinite(b) and b > 0 else None}
 write_json(snakemake.output.summary, summary)
 h = summary["held_out_rms_normalised_error"]
-job.log(f"{rec['outcome']}; held-out RMS error / measured sd: before {h['before']}, after {h['after']}")
+job.log(f"{outcome}; held-out RMS error / measured sd: before {h['before']}, after {h['after']}")
 job.finish()

@@ -16,10 +16,10 @@ def loop_section(discrepancy, before_after, summary, root_choice):
     out = [f"<p class={cls}><strong>{html.escape(dec['outcome'])}</strong>: "
            f"{html.escape(dec['verdict'])}</p>"]
     root = s["root"]
-    what = ("the admissible root whose verification is closest to the measured means"
-            if root_choice.get("kind", "root") == "root" else
-            "no root group was admissible: the admissible point where the fitted surfaces come "
-            "closest to the measured angles")
+    what = ("the admissible root inside the design box whose verification is closest to the "
+            "measured means" if root_choice.get("kind", "root") == "root" else
+            "no root group was admissible inside the design box: the admissible point of the box "
+            "where the fitted surfaces come closest to the measured angles")
     out.append(f"<p class=note>At root group {root['group']} (μs {root['x1']:.4f}, μr "
                f"{root['x2']:.4f}), {what}. Residual = measured − simulated mean; se from both "
                "sides' replicates. Sensitivities to μs, μr: "
@@ -92,6 +92,10 @@ def loop_section(discrepancy, before_after, summary, root_choice):
               "its runs fit the measured data better (lower χ², nothing refitted) than the last "
               "model kept; the rounds stop at a step that made the fit worse or at a residual "
               "within noise. The errors below are the last kept round's.</p>")
+    if s["outcome"] == "repair rejected":
+        out.append("<p class=bad><strong>Repair rejected</strong>: not even round 1's runs fit "
+                   "the measured data better than the model without the effect, so the model is "
+                   "left as it was and the errors after are the errors before.</p>")
     rows = [[r["container"], r["observable"], r["role"],
              f"{fmt(r['measured_mean'], 4)} ± {fmt(r['measured_sd'], 4)}",
              f"{fmt(r['before_error'], 4)} ± {fmt(r['before_error_u'], 4)}",

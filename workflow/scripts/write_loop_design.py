@@ -1,7 +1,10 @@
 """Checkpoint loop_design: the root the loop works at, and its sensitivity runs.
 
 The root is the admissible root group whose verification is closest to the measured means,
-by sum of (error / uncertainty)^2 over the containers (verification.csv). Sensitivity runs are
+by sum of (error / uncertainty)^2 over the containers (verification.csv), among the groups
+inside the design box where there are any (`repose solve` adds the closest admissible point
+there when no root is): the mu_s, mu_r sensitivities are the surfaces' gradients, and outside
+the box those are extrapolations. Sensitivity runs are
 only worth making when the measured data hold more (container, observable) pairs than there
 are calibration parameters: otherwise the calibration absorbs every residual, the test has no
 degrees of freedom, and `repose discrepancy` says "untestable" without them."""
@@ -40,9 +43,11 @@ if not groups:
     sys.exit(f"loop_design: {snakemake.input.verification} has no admissible root group: "
              "there is no calibrated model to check")
 scores = {g: badness(g) for g in groups}
-best = min(groups, key=lambda g: (scores[g], g))
+inside = [g for g in groups if roots[g - 1]["inside_design_box"]]
+best = min(inside or groups, key=lambda g: (scores[g], g))
 root = {"group": best, "x1": float(roots[best - 1]["x1"]), "x2": float(roots[best - 1]["x2"]),
         "kind": roots[best - 1].get("kind", "root"),
+        "inside_design_box": roots[best - 1]["inside_design_box"],
         "verification_chi_square": scores,
         "measured_pairs": [list(k) for k in measured_pairs],
         "calibration_parameters": len(p.steps)}

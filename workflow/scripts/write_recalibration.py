@@ -13,7 +13,10 @@ refitted, is no lower than that of the runs it started from), when round k - 1's
 within noise as it stands, or when the effect is no longer identifiable there.
 
 A value outside what the engine accepts (`repose effects`) is clamped to its bound, just inside
-an exclusive one, and the clamp is recorded."""
+an exclusive one, and so is a strength beyond the candidate's `limit` (loop.candidates): the
+step is linear, and a Gauss-Newton step can overshoot to strengths that are neither plausible
+nor affordable (size_std near the engine's 1/3 truncates kernels to a sliver of their size, and
+the smallest kernel sets the time step). Every clamp is recorded."""
 import csv
 import json
 import subprocess
@@ -102,6 +105,10 @@ if rec["stopped"] is None:
     if name == "rolling_model_epsd":
         theta = 1.0 if theta >= 0.5 else 0.0  # a switch: on or off
     lo, hi = theta_bounds(p.engine, name)
+    if name in p.limits:
+        limit = float(p.limits[name])
+        lo = -limit if lo is None else max(lo, -limit)
+        hi = limit if hi is None else min(hi, limit)
     for label, value, bound, clamp in (("static_friction", x1, 0.0, max),
                                        ("rolling_friction", x2, 0.0, max),
                                        (name, theta, lo, max), (name, theta, hi, min)):

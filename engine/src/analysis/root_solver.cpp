@@ -184,6 +184,11 @@ std::vector<RootGroup> solve_surface_pair(const QuadraticSurface& f1, const Targ
   return groups;
 }
 
+bool lacks_admissible_root_in_design_box(const std::vector<RootGroup>& groups) {
+  return std::none_of(groups.begin(), groups.end(),
+                      [](const RootGroup& g) { return g.admissible && g.inside_design_box; });
+}
+
 std::optional<RootGroup> closest_admissible_point(const QuadraticSurface& f1, const Target& t1,
                                                   const QuadraticSurface& f2, const Target& t2,
                                                   const SolveOptions& options) {

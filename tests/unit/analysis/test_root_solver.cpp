@@ -221,3 +221,31 @@ TEST_CASE("Closest admissible point: an interior minimum, weighted by the target
   outside.admissible.x1_upper = 0.05;
   CHECK_FALSE(closest_admissible_point(f1, t1, f2, t2, outside));
 }
+
+TEST_CASE("An admissible root outside the design box still calls for the closest point",
+          "[analysis][roots]") {
+  // f1 = x1, f2 = x1 + x2 with targets 0.3, 0.5: the one root (0.3, 0.2) is admissible but
+  // has x2 > 0.09, out of the design box, where the surfaces are extrapolations. In the box
+  // (x1 - 0.3)^2 + (x1 + x2 - 0.5)^2 is least on x2 = 0.09 at x1 = (0.3 + 0.41) / 2.
+  const auto f1 = surface(0, 1, 0, 0, 0, 0), f2 = surface(0, 1, 1, 0, 0, 0);
+  const Target t1{0.3, 0.0, 1}, t2{0.5, 0.0, 1};
+  const auto roots = solve_surface_pair(f1, t1, f2, t2);
+  REQUIRE(roots.size() == 1);
+  CHECK(roots[0].admissible);
+  CHECK_FALSE(roots[0].inside_design_box);
+  CHECK(lacks_admissible_root_in_design_box(roots));
+  const auto g = closest_admissible_point(f1, t1, f2, t2);
+  REQUIRE(g);
+  CHECK(g->inside_design_box);
+  CHECK(g->x[0] == Approx(0.355).margin(1e-6));
+  CHECK(g->x[1] == Approx(0.09).margin(1e-9));
+  // The same root inside a wider box needs nothing more.
+  SolveOptions wide;
+  wide.design_box.x2_max = 0.3;
+  CHECK_FALSE(lacks_admissible_root_in_design_box(solve_surface_pair(f1, t1, f2, t2, wide)));
+  // A root inside the box but inadmissible (x1 >= the bound) does not do either.
+  SolveOptions strict;
+  strict.admissible.x1_upper = 0.25;
+  strict.design_box.x2_max = 0.3;
+  CHECK(lacks_admissible_root_in_design_box(solve_surface_pair(f1, t1, f2, t2, strict)));
+}

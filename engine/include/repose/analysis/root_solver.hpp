@@ -71,8 +71,13 @@ std::vector<RootGroup> solve_surface_pair(const QuadraticSurface& f1, const Targ
                                           const QuadraticSurface& f2, const Target& t2,
                                           const SolveOptions& options = {});
 
-// For when no root group is admissible: the point of the design box inside the admissible
-// region where the surfaces come closest to their targets, by the sum of
+// True when no root group is both admissible and inside the design box: outside the box the
+// surfaces are extrapolations, and a calibration there cannot be trusted to be the model's
+// best, so closest_admissible_point is wanted too.
+bool lacks_admissible_root_in_design_box(const std::vector<RootGroup>& groups);
+
+// For when no root group is admissible in the design box: the point of the design box inside the
+// admissible region where the surfaces come closest to their targets, by the sum of
 // ((f_i - y_i) / s_i)^2, s_i^2 = prediction variance + sd_i^2 / n_i (1 where both are zero).
 // Found by grid search refined around the best cell, so no starting guess decides it. It is
 // the calibration that a model unable to meet both targets can do best: the closing-the-loop
