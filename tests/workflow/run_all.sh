@@ -3,7 +3,7 @@
 # "N passed, M failed" over all their PASS/FAIL lines. Exit 0 only if none failed.
 cd "$(dirname "$0")"
 # test_loop.sh (closing the loop on synthetic data) is not in the list yet: its fresh-clone run
-# passed case a but case b's recalibrated model did not finish in time (docs/discrepancy.md).
+# passes cases a and b, but the null case c gives a false positive (docs/discrepancy.md).
 TESTS=(test_config_rejection.sh test_smoke_pipeline.sh test_engine_rebuild.sh test_report_chromium.sh test_audit.sh)
 log=$(mktemp)
 for t in "${TESTS[@]}"; do
