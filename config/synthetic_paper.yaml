@@ -3,6 +3,8 @@
 # (its report's "Closing the loop" section shows the outcome):
 #   /usr/bin/snakemake synthetic_data --cores 2 --configfile config/synthetic_paper.yaml
 #   /usr/bin/snakemake --cores 2 --config varieties_dir=results/synthetic/varieties variety=longdan5_synthetic_a
+# (and _b, _c), then the verdicts against the answers (results/synthetic/proof.html):
+#   /usr/bin/snakemake synthetic_proof --cores 2 --configfile config/synthetic_paper.yaml
 # Cost: 10 runs per case to make the data, then a full calibration (about 100 runs of 60-130 s of
 # one core) and the loop (7 candidates x 2 containers x 3 pairs, then 10 runs a recalibration
 # round, at most 2) per case: about 4 h of the 2-core development machine for the three. Not run

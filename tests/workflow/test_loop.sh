@@ -32,6 +32,7 @@ else
   pass "the synthetic variety folders declare no effect"
 fi
 
+: > "$WORK/loop-verdicts.log"
 for case in tiny_synthetic_a tiny_synthetic_b tiny_synthetic_c; do
   start=$(date +%s)
   if ! loop_smk all --config varieties_dir="$SYN/varieties" variety="$case" > "$WORK/loop-$case.log" 2>&1; then
@@ -48,19 +49,20 @@ print(f"  verdict: {s['verdict']}")
 for r in s.get("rounds", []):
     print(f"  round {r['round']}: chi2 of its runs {r['chi_square_of_runs']}, held-out "
           f"{r.get('held_out_rms_normalised_error')}, kept {r['kept']}, stopped: {r['stopped']}")
-if a["effect"] == "none":
-    ok = s["outcome"] == "residual within noise" and s["added"] is None
-    print(("PASS" if ok else "FAIL") + f" {a['case']}: no significant residual, nothing added"
-          + ("" if ok else f": outcome '{s['outcome']}', added {s['added']}"))
-else:
-    named = s["chosen"] == a["effect"]
-    print(("PASS" if named else "FAIL") + f" {a['case']}: names the hidden effect {a['effect']}"
-          + ("" if named else f": chose {s['chosen']} ({s['outcome']})"))
-    cut = h["ratio"] is not None and h["ratio"] <= 0.5
-    print(("PASS" if cut else "FAIL") + f" {a['case']}: held-out error cut by at least half"
-          + f" (ratio {h['ratio']})")
 PY
-done 2>&1 | tee "$WORK/loop-verdicts.log"
+done 2>&1 | tee -a "$WORK/loop-verdicts.log"
+# The verdicts are the workflow's own check (rule synthetic_proof, the one that reads the answers).
+if ! loop_smk synthetic_proof > "$WORK/loop-proof.log" 2>&1; then
+  fail "synthetic_proof" "snakemake failed: $(grep -i error "$WORK/loop-proof.log" | tail -3)"
+else
+  /usr/bin/python3 - "$SYN/proof.json" <<'PY' | tee -a "$WORK/loop-verdicts.log"
+import json, sys
+for c in json.load(open(sys.argv[1]))["cases"]:
+    for x in c["checks"]:
+        print(("PASS " if x["pass"] else "FAIL ") + f"{c['case']}: {x['check']}"
+              + ("" if x["pass"] else f": {x['found']}"))
+PY
+fi
 FAILED=$((FAILED + $(grep -c '^FAIL' "$WORK/loop-verdicts.log")))
 # The report carries the loop section and its figure.
 html=$LOOP_RESULTS/tiny_synthetic_a/report/index.html

@@ -62,3 +62,29 @@ rule synthetic_answer:
         **res("synthetic"),
     script:
         "../scripts/write_synthetic_answer.py"
+
+
+# The proof: every case's loop summary (calibrate each case first, as above) against its answer.
+# The only rule that reads the answers; nothing reads what it writes.
+rule synthetic_proof:
+    input:
+        answers=[f"{SYN_DIR}/answers/{c}.json" for c in SYNTHETIC_CASES],
+        summaries=[os.path.join(config["results"], c, "loop", "summary.json")
+                   for c in SYNTHETIC_CASES],
+    output:
+        proof=f"{SYN_DIR}/proof.json",
+        proof_m=m(f"{SYN_DIR}/proof.json"),
+        page=f"{SYN_DIR}/proof.html",
+        page_m=m(f"{SYN_DIR}/proof.html"),
+        figure=f"{SYN_DIR}/proof.png",
+        figure_m=m(f"{SYN_DIR}/proof.png"),
+    params:
+        ratio_max=lambda wc: config["synthetic"].get("proof", {}).get("held_out_ratio_max", 0.5),
+    log:
+        f"{SYN_DIR}/logs/proof.log",
+    benchmark:
+        f"{SYN_DIR}/benchmarks/proof.tsv"
+    resources:
+        **res("synthetic"),
+    script:
+        "../scripts/write_synthetic_proof.py"

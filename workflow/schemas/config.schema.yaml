@@ -117,6 +117,13 @@ properties:
         type: object
         description: "per observable: sd of the Gaussian measurement noise added, in its unit"
         additionalProperties: {type: number, minimum: 0}
+      proof:
+        type: object
+        additionalProperties: false
+        description: "rule synthetic_proof: what a case must reach"
+        properties:
+          held_out_ratio_max: {type: number, exclusiveMinimum: 0, maximum: 1,
+                               description: "a hidden effect's case passes when held-out RMS error / sd after <= this x before (default 0.5, DESIGN.md §7)"}
   figures:
     type: object
     additionalProperties: false

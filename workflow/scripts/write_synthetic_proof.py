@@ -1,0 +1,92 @@
+"""Rule synthetic_proof: every synthetic case's loop outcome against its sealed answer.
+
+This is the check, not the calibration: it is the one rule that reads the answers, and nothing
+reads what it writes. A case with a hidden effect passes when the loop names that effect (and
+keeps the repair) and its held-out RMS error / measured sd falls to at most
+synthetic.proof.held_out_ratio_max of what it was; a case with none passes when the loop finds
+the residual within noise and adds nothing (DESIGN.md §7). tests/workflow/test_loop.sh reads
+proof.json; proof.html shows the table and the figure."""
+import html
+import json
+import os
+import sys
+
+sys.path.insert(0, snakemake.scriptdir)
+from figure_style import plt, save  # noqa: E402
+from html_tables import fmt, table  # noqa: E402
+from provenance import Job, atomic_output, write_json  # noqa: E402
+
+job = Job(snakemake)
+ratio_max = float(snakemake.params.ratio_max)
+cases = []
+for answer_path, summary_path in zip(snakemake.input.answers, snakemake.input.summaries):
+    with open(answer_path) as f:
+        a = json.load(f)
+    with open(summary_path) as f:
+        s = json.load(f)
+    h = s["held_out_rms_normalised_error"]
+    checks = []
+    if a["effect"] == "none":
+        ok = s["outcome"] == "residual within noise" and s["added"] is None
+        checks.append({"check": "no significant residual, nothing added", "pass": ok,
+                       "found": f"outcome '{s['outcome']}', added "
+                                f"{s['added']['effect'] if s['added'] else 'nothing'}"})
+    else:
+        named = s["chosen"] == a["effect"] and s["added"] is not None
+        checks.append({"check": f"names the hidden effect {a['effect']} and keeps it",
+                       "pass": named, "found": f"chose {s['chosen']} ({s['outcome']})"})
+        cut = h["ratio"] is not None and h["ratio"] <= ratio_max
+        checks.append({"check": f"held-out error cut to at most {ratio_max:g} of what it was",
+                       "pass": cut, "found": f"ratio {h['ratio']}"})
+    cases.append({"case": a["case"], "hidden": {"effect": a["effect"], "theta": a.get("theta"),
+                                                "static_friction": a["static_friction"],
+                                                "rolling_friction": a["rolling_friction"]},
+                  "outcome": s["outcome"], "chosen": s["chosen"], "added": s["added"],
+                  "verdict": s["verdict"], "held_out_rms_normalised_error": h,
+                  "rounds": [{k: r.get(k) for k in ("round", "chi_square_of_runs",
+                                                     "held_out_rms_normalised_error", "kept",
+                                                     "stopped")} for r in s["rounds"]],
+                  "checks": checks, "pass": all(c["pass"] for c in checks)})
+proof = {"schema": "repose.synthetic_proof/1", "held_out_ratio_max": ratio_max,
+         "cases": cases, "pass": bool(cases) and all(c["pass"] for c in cases)}
+write_json(snakemake.output.proof, proof)
+
+fig, ax = plt.subplots(figsize=(1.6 * len(cases) + 2, 3.2))
+for k, c in enumerate(cases):
+    h = c["held_out_rms_normalised_error"]
+    ax.bar(k - 0.2, h["before"] or 0, 0.4, color="0.55", label="before the loop" if k == 0 else None)
+    ax.bar(k + 0.2, h["after"] or 0, 0.4, color="tab:green" if c["pass"] else "tab:red",
+           label="after (green: case passes, red: fails)" if k == 0 else None)
+    if c["hidden"]["effect"] != "none" and h["before"]:
+        ax.plot([k + 0.0, k + 0.4], [ratio_max * h["before"]] * 2, "k--", lw=0.8,
+                label=f"{ratio_max:g} × before" if k == 0 else None)
+ax.set_xticks(range(len(cases)))
+ax.set_xticklabels([f"{c['case']}\nhidden: {c['hidden']['effect']}\nchosen: {c['chosen'] or '–'}"
+                    for c in cases], fontsize=7)
+ax.set_ylabel("held-out RMS error / measured sd")
+ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.0, 1.0))
+save(fig, snakemake.output.figure)
+
+rows = [[html.escape(c["case"]), html.escape(f"{c['hidden']['effect']} "
+                                             f"{c['hidden']['theta'] if c['hidden']['theta'] is not None else ''}"),
+         html.escape(c["outcome"]), html.escape(c["chosen"] or "–"),
+         fmt(c["added"]["theta"], 4) if c["added"] else "–",
+         f"{fmt(c['held_out_rms_normalised_error']['before'])} → "
+         f"{fmt(c['held_out_rms_normalised_error']['after'])}",
+         "<br>".join(("PASS " if x["pass"] else "<b class=bad>FAIL</b> ") + html.escape(
+             f"{x['check']}: {x['found']}") for x in c["checks"])] for c in cases]
+page = f"""<!doctype html><html><head><meta charset="utf-8"><title>repose: the loop on synthetic data</title>
+<style>body{{font-family:sans-serif;max-width:70em;margin:2em auto}}table{{border-collapse:collapse}}
+td,th{{border:1px solid #ccc;padding:.3em .6em;text-align:right}}.l{{text-align:left}}.bad{{color:#b00}}</style></head><body>
+<h1>Closing the loop on synthetic data: {'all cases pass' if proof['pass'] else 'not every case passes'}</h1>
+<p>Each case's measured data were made by the engine with a hidden effect (or none) and noise;
+the loop calibrated them as any variety, without the answer. The answer is read here only.</p>
+{table(["case", "hidden (θ)", "outcome", "chosen", "fitted θ", "held-out RMS error / sd", "checks"], rows, left=4)}
+<p><img src="{os.path.basename(snakemake.output.figure)}" alt="held-out error before and after, per case"></p>
+<p>Verdicts:</p><ul>{''.join(f"<li><b>{html.escape(c['case'])}</b>: {html.escape(c['verdict'])}</li>" for c in cases)}</ul>
+</body></html>
+"""
+with atomic_output(snakemake.output.page) as f:
+    f.write(page)
+job.log(f"{sum(c['pass'] for c in cases)} of {len(cases)} cases pass")
+job.finish()
