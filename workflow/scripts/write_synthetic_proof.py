@@ -37,7 +37,8 @@ for answer_path, summary_path in zip(snakemake.input.answers, snakemake.input.su
                        "pass": named, "found": f"chose {s['chosen']} ({s['outcome']})"})
         cut = h["ratio"] is not None and h["ratio"] <= ratio_max
         checks.append({"check": f"held-out error cut to at most {ratio_max:g} of what it was",
-                       "pass": cut, "found": f"ratio {h['ratio']}"})
+                       "pass": cut, "found": "no ratio" if h["ratio"] is None
+                       else f"ratio {h['ratio']:.3g}"})
     cases.append({"case": a["case"], "hidden": {"effect": a["effect"], "theta": a.get("theta"),
                                                 "static_friction": a["static_friction"],
                                                 "rolling_friction": a["rolling_friction"]},
