@@ -1,8 +1,8 @@
 """Rule loop_errors: for every measured (container, observable), the error of the model before
 the loop (verification runs at its root) and after it (the runs of the last recalibration round
 kept, with the added effect; when not even round 1's runs fit better than the verification, the
-repair is rejected and the model after is the model before), with uncertainties; and the summary the report and the tests
-read, with every round's chi^2 and held-out error.
+repair is rejected and the model after is the model before), with uncertainties; and the
+summary the report and the tests read, with every round's chi^2 and held-out error.
 
 error = simulated mean - measured mean, u = sqrt(s_sim^2/n_sim + s_meas^2/n_meas).
 The held-out observables are those the calibration did not use (all but analysis.response);
