@@ -4,8 +4,15 @@
 # the loop must name the hidden effect and cut the held-out error by at least half, and on data
 # made with no hidden effect find no significant residual and add nothing. The answers are read
 # here, by the test, never by the workflow.
+#   test_loop.sh [CASES_CONFIG]   e.g. config/synthetic_null_smoke.yaml: other cases, merged over
+#                                 config/synthetic_smoke.yaml (its own results folder)
 source "$(dirname "$0")/lib.sh"
-LOOP_RESULTS=$WORK/loop-results
+CASES_CONFIG=${1:-config/synthetic_smoke.yaml}
+[ -f "$CASES_CONFIG" ] || { echo "test_loop.sh: no cases config '$CASES_CONFIG'" >&2; exit 2; }
+CASES=$(/usr/bin/python3 -c "import sys, yaml
+print(' '.join(c['name'] for c in yaml.safe_load(open(sys.argv[1]))['synthetic']['cases']))" \
+  "$CASES_CONFIG") || { echo "test_loop.sh: $CASES_CONFIG: no synthetic.cases" >&2; exit 2; }
+LOOP_RESULTS=$WORK/loop-results-$(basename "$CASES_CONFIG" .yaml)
 SYN=$LOOP_RESULTS/synthetic
 LOOP_ENGINE=$WORK/engine-loop/repose  # its own copy: the other tests perturb theirs
 rm -rf "$LOOP_RESULTS" "$WORK/engine-loop"
@@ -17,13 +24,13 @@ results: $LOOP_RESULTS
 YAML
 loop_smk() {
   "$SNAKEMAKE" "$@" --profile workflow/profiles/smoke --configfile config/smoke.yaml \
-    config/loop_smoke.yaml config/synthetic_smoke.yaml "$WORK/loop.yaml"
+    config/loop_smoke.yaml config/synthetic_smoke.yaml "$CASES_CONFIG" "$WORK/loop.yaml"
 }
 start=$(date +%s)
 if ! loop_smk synthetic_data > "$WORK/loop-synthetic.log" 2>&1; then
   fail "synthetic data" "snakemake failed: $(grep -i error "$WORK/loop-synthetic.log" | tail -3)"; finish
 fi
-pass "synthetic data for 3 cases in $(( $(date +%s) - start )) s"
+pass "synthetic data for $(wc -w <<<"$CASES") cases in $(( $(date +%s) - start )) s"
 
 # The variety folders say nothing about what made them.
 if grep -rqiE "aspect|size_std|cohesion|effect|theta" "$SYN/varieties" --include=*.json --include=*.csv; then
@@ -33,7 +40,7 @@ else
 fi
 
 : > "$WORK/loop-verdicts.log"
-for case in tiny_synthetic_a tiny_synthetic_b tiny_synthetic_c; do
+for case in $CASES; do
   start=$(date +%s)
   if ! loop_smk all --config varieties_dir="$SYN/varieties" variety="$case" > "$WORK/loop-$case.log" 2>&1; then
     fail "$case" "pipeline failed: $(grep -i error "$WORK/loop-$case.log" | tail -3)"; continue
@@ -61,11 +68,15 @@ for c in json.load(open(sys.argv[1]))["cases"]:
     for x in c["checks"]:
         print(("PASS " if x["pass"] else "FAIL ") + f"{c['case']}: {x['check']}"
               + ("" if x["pass"] else f": {x['found']}"))
+n = json.load(open(sys.argv[1]))["null_draws"]
+print(f"  null draws: {len(n['flagged'])} of {n['cases']} flagged {n['flagged']}, gate p {n['gate_p']}, "
+      f"P(X >= {len(n['flagged'])}) = {n['p_at_least_flagged']:.3g} at alpha {n['alpha']:g}: "
+      + ("consistent with the level" if n["consistent_with_alpha"] else "MORE OFTEN THAN THE LEVEL"))
 PY
 fi
 FAILED=$((FAILED + $(grep -c '^FAIL' "$WORK/loop-verdicts.log")))
 # The report carries the loop section and its figure.
-html=$LOOP_RESULTS/tiny_synthetic_a/report/index.html
+html=$LOOP_RESULTS/${CASES%% *}/report/index.html
 if [ -s "$html" ] && grep -q 'id="loop"' "$html" && grep -q 'fig-loop_residuals' "$html"; then
   pass "report has the loop section and figure"
 else

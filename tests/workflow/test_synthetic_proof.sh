@@ -2,7 +2,8 @@
 # Rule synthetic_proof judges each synthetic case's loop summary against its sealed answer
 # (the loop test, test_loop.sh, runs it on real loop results; this checks its judgement on made-up
 # summaries in seconds): a named effect with the held-out error cut to 0.4 passes, one cut only to
-# 0.6 fails, and a case with no hidden effect fails when an effect was added.
+# 0.6 fails, and a case with no hidden effect fails when an effect was added; over the null cases,
+# one flagged of one is P = alpha = 0.05 under Binomial(1, alpha).
 source "$(dirname "$0")/lib.sh"
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
@@ -44,6 +45,15 @@ if [ "$verdicts" = "tiny_synthetic_a=True tiny_synthetic_b=False tiny_synthetic_
   pass "synthetic_proof: ratio 0.4 passes, 0.6 fails, an effect added to null data fails"
 else
   fail "synthetic_proof" "verdicts $verdicts"
+fi
+rate=$(/usr/bin/python3 -c "
+import json, sys
+n = json.load(open(sys.argv[1]))['null_draws']
+print(n['cases'], n['flagged'], round(n['p_at_least_flagged'], 12), n['consistent_with_alpha'])" "$SYN/proof.json")
+if [ "$rate" = "1 ['tiny_synthetic_c'] 0.05 True" ]; then
+  pass "synthetic_proof: null draws counted (1 of 1 flagged, P = 0.05 at alpha 0.05)"
+else
+  fail "synthetic_proof null draws" "$rate"
 fi
 [ -s "$SYN/proof.html" ] && grep -q "FAIL" "$SYN/proof.html" && [ -s "$SYN/proof.png" ] \
   && pass "synthetic_proof: page and figure written" || fail "synthetic_proof page" "missing"

@@ -80,6 +80,7 @@ rule synthetic_proof:
         figure_m=m(f"{SYN_DIR}/proof.png"),
     params:
         ratio_max=lambda wc: config["synthetic"].get("proof", {}).get("held_out_ratio_max", 0.5),
+        alpha=config["loop"]["alpha"],
     log:
         f"{SYN_DIR}/logs/proof.log",
     benchmark:

@@ -50,10 +50,12 @@ for path in i.recalibrations:
 # chi2[0]: the verification at the root; chi2[k]: round k's runs. Round k is kept when its runs
 # fit better than those of the last kept model (Gauss-Newton with the step accepted only when
 # the objective falls); the model after the loop is the last one kept.
-chi2 = []
+chi2, gate = [], None
 for path in i.discrepancies:
     with open(path) as f:
-        chi2.append(json.load(f)["chi_square"]["at_root"]["value"])
+        chi = json.load(f)["chi_square"]
+    chi2.append(chi["at_root"]["value"])
+    gate = chi["after_refit"] if gate is None else gate  # the test at the root decided the loop
 kept, best = None, chi2[0]
 for k in range(1, len(round_tables) + 1):
     if chi2[k] < best:
@@ -124,7 +126,7 @@ summary = {"outcome": outcome, "verdict": verdict, "chosen": rec["chosen"],
            "added": added, "clamped": rec["clamped"], "root": rec["root"],
            "held_out": [f"{r['container']}/{r['observable']}" for r in rows if r["role"] == "held-out"],
            "final_round": final, "kept_round": kept, "chi_square_at_root": chi2[0],
-           "rounds": []}
+           "chi_square_after_refit": gate, "rounds": []}
 for r, table in zip(recalibrations, round_tables + [None]):
     k = r["round"]
     entry = {"round": k, "start": r["start"], "added": r["added"],

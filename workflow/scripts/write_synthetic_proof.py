@@ -5,9 +5,16 @@ reads what it writes. A case with a hidden effect passes when the loop names tha
 keeps the repair) and its held-out RMS error / measured sd falls to at most
 synthetic.proof.held_out_ratio_max of what it was; a case with none passes when the loop finds
 the residual within noise and adds nothing (DESIGN.md §7). tests/workflow/test_loop.sh reads
-proof.json; proof.html shows the table and the figure."""
+proof.json; proof.html shows the table and the figure.
+
+A null case can fail by chance: the loop's chi-square gate flags a residual with probability
+alpha when there is none. So over the cases with no hidden effect, proof.json also gives the
+count that were flagged and the binomial tail P(X >= count) for X ~ Binomial(cases, alpha): a
+small tail (below 0.05) says the gate flags null data more often than its level, a fault of the
+statistics rather than an unlucky draw (config/synthetic_null_smoke.yaml makes several)."""
 import html
 import json
+import math
 import os
 import sys
 
@@ -18,6 +25,7 @@ from provenance import Job, atomic_output, write_json  # noqa: E402
 
 job = Job(snakemake)
 ratio_max = float(snakemake.params.ratio_max)
+alpha = float(snakemake.params.alpha)
 cases = []
 for answer_path, summary_path in zip(snakemake.input.answers, snakemake.input.summaries):
     with open(answer_path) as f:
@@ -43,13 +51,28 @@ for answer_path, summary_path in zip(snakemake.input.answers, snakemake.input.su
                                                 "static_friction": a["static_friction"],
                                                 "rolling_friction": a["rolling_friction"]},
                   "outcome": s["outcome"], "chosen": s["chosen"], "added": s["added"],
+                  "chi_square_after_refit": s.get("chi_square_after_refit"),
                   "verdict": s["verdict"], "held_out_rms_normalised_error": h,
                   "rounds": [{k: r.get(k) for k in ("round", "chi_square_of_runs",
                                                      "held_out_rms_normalised_error", "kept",
                                                      "stopped")} for r in s["rounds"]],
                   "checks": checks, "pass": all(c["pass"] for c in checks)})
+
+
+def binomial_tail(k, n, q):
+    """P(X >= k) for X ~ Binomial(n, q)."""
+    return sum(math.comb(n, j) * q ** j * (1 - q) ** (n - j) for j in range(k, n + 1))
+
+
+nulls = [c for c in cases if c["hidden"]["effect"] == "none"]
+flagged = [c["case"] for c in nulls if c["outcome"] != "residual within noise" or c["added"]]
+tail = binomial_tail(len(flagged), len(nulls), alpha)
+null_draws = {"cases": len(nulls), "flagged": flagged, "alpha": alpha,
+              "p_at_least_flagged": tail, "consistent_with_alpha": tail >= 0.05,
+              "gate_p": [(c["chi_square_after_refit"] or {}).get("p") for c in nulls]}
 proof = {"schema": "repose.synthetic_proof/1", "held_out_ratio_max": ratio_max,
-         "cases": cases, "pass": bool(cases) and all(c["pass"] for c in cases)}
+         "cases": cases, "null_draws": null_draws,
+         "pass": bool(cases) and all(c["pass"] for c in cases)}
 write_json(snakemake.output.proof, proof)
 
 fig, ax = plt.subplots(figsize=(1.6 * len(cases) + 2, 3.2))
@@ -76,6 +99,14 @@ rows = [[html.escape(c["case"]), html.escape(f"{c['hidden']['effect']} "
          f"{fmt(c['held_out_rms_normalised_error']['after'])}",
          "<br>".join(("PASS " if x["pass"] else "<b class=bad>FAIL</b> ") + html.escape(
              f"{x['check']}: {x['found']}") for x in c["checks"])] for c in cases]
+verdict_of_rate = ("consistent with the level" if tail >= 0.05
+                   else "<b class=bad>more often than the level allows</b>")
+gate_ps = ", ".join(fmt(q, 3) for q in null_draws["gate_p"])
+null_paragraph = "" if not nulls else f"""<p>Cases with no hidden effect: {len(flagged)} of
+{len(nulls)} flagged a residual ({html.escape(", ".join(flagged) or "none")}); at the gate's level
+α = {alpha:g}, P(at least {len(flagged)} of {len(nulls)}) = {fmt(tail, 3)}: {verdict_of_rate}.
+Gate p-values (χ² after refitting μs, μr): {gate_ps}.</p>
+"""
 page = f"""<!doctype html><html><head><meta charset="utf-8"><title>repose: the loop on synthetic data</title>
 <style>body{{font-family:sans-serif;max-width:70em;margin:2em auto}}table{{border-collapse:collapse}}
 td,th{{border:1px solid #ccc;padding:.3em .6em;text-align:right}}.l{{text-align:left}}.bad{{color:#b00}}</style></head><body>
@@ -84,10 +115,11 @@ td,th{{border:1px solid #ccc;padding:.3em .6em;text-align:right}}.l{{text-align:
 the loop calibrated them as any variety, without the answer. The answer is read here only.</p>
 {table(["case", "hidden (θ)", "outcome", "chosen", "fitted θ", "held-out RMS error / sd", "checks"], rows, left=4)}
 <p><img src="{os.path.basename(snakemake.output.figure)}" alt="held-out error before and after, per case"></p>
-<p>Verdicts:</p><ul>{''.join(f"<li><b>{html.escape(c['case'])}</b>: {html.escape(c['verdict'])}</li>" for c in cases)}</ul>
+{null_paragraph}<p>Verdicts:</p><ul>{''.join(f"<li><b>{html.escape(c['case'])}</b>: {html.escape(c['verdict'])}</li>" for c in cases)}</ul>
 </body></html>
 """
 with atomic_output(snakemake.output.page) as f:
     f.write(page)
-job.log(f"{sum(c['pass'] for c in cases)} of {len(cases)} cases pass")
+job.log(f"{sum(c['pass'] for c in cases)} of {len(cases)} cases pass; {len(flagged)} of "
+        f"{len(nulls)} null cases flagged, P(X >= {len(flagged)}) = {tail:.3g} at alpha {alpha:g}")
 job.finish()
