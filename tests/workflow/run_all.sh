@@ -4,7 +4,7 @@
 cd "$(dirname "$0")"
 # test_loop.sh (closing the loop on synthetic data) is not in the list yet: its fresh-clone run
 # passes cases a and b, but the null case c gives a false positive (docs/discrepancy.md).
-TESTS=(test_config_rejection.sh test_smoke_pipeline.sh test_engine_rebuild.sh test_report_chromium.sh test_audit.sh test_synthetic_proof.sh)
+TESTS=(test_config_rejection.sh test_smoke_pipeline.sh test_engine_rebuild.sh test_report_chromium.sh test_audit.sh test_synthetic_proof.sh test_loop_rounds.sh)
 log=$(mktemp)
 for t in "${TESTS[@]}"; do
   echo "== $t"
