@@ -26,6 +26,7 @@ constexpr const char* kUsage =
     R"(usage: repose discrepancy --measured measured.csv --verification verify.csv --out discrepancy.json
                           [--sensitivity sens.csv] [--fit CONTAINER=fit.json]... [--root x1,x2]
                           [--fit-sensitivity D1,D2] [--alpha 0.05] [--calibrated K]
+                          [--fitted K]
 
 Residual (measured mean - verification mean) on every observable both files have, with its
 noise; chi^2 against noise; with --sensitivity (common-seed finite differences: rows
@@ -38,6 +39,8 @@ observable of the residual): the sensitivities to the calibration parameters are
 surfaces' gradients at the root times steps D1, D2, and --sensitivity, if given, holds only
 the candidates' rows. --calibrated K (without --sensitivity): the root was solved for K
 of these observables, so the residual has n - K degrees of freedom (untestable at <= 0).
+--fitted K: the verification runs were made at a point already fitted to these measured data
+with K parameters (a recalibration round's), so chi^2 as it stands has n - K degrees of freedom.
 See docs/discrepancy.md.
 )";
 
@@ -124,7 +127,7 @@ std::optional<SensitivitySplit> sensitivities(const std::optional<std::string>& 
 int run_discrepancy(const std::vector<std::string>& args) {
   const repose::app::Options opts(args,
                                   {"measured", "verification", "sensitivity", "root",
-                                   "fit-sensitivity", "alpha", "calibrated", "out"},
+                                   "fit-sensitivity", "alpha", "calibrated", "fitted", "out"},
                                   {"fit"});
   if (opts.help()) {
     fmt::print("{}", kUsage);
@@ -143,6 +146,10 @@ int run_discrepancy(const std::vector<std::string>& args) {
                              "only without --sensitivity and --fit-sensitivity: with them the "
                              "calibration parameters are refitted");
   options.calibrated_without_sensitivity = static_cast<int>(calibrated);
+  const double fitted = opts.number_or("fitted", 0);
+  if (fitted < 0 || fitted != std::floor(fitted))
+    throw repose::InputError("command line", "--fitted", "must be an integer >= 0");
+  options.fitted_parameters = static_cast<int>(fitted);
   if (!(options.alpha > 0 && options.alpha < 1)) {
     throw repose::InputError("command line", "--alpha", "must lie strictly between 0 and 1");
   }

@@ -5,7 +5,9 @@ mu_r).
 
 discrepancy: the verification at the root, every candidate. round_discrepancy (round k >= 2):
 the runs of round k - 1 at the point it reached, with the chosen effect already on; its
-sensitivity rows are the only candidate, so the augmented fit is the next step."""
+sensitivity rows are the only candidate, so the augmented fit is the next step. That point's
+mu_s, mu_r and theta were fitted to these measured data, so its chi^2 as it stands (the rounds'
+"within noise" stop) is on n - 3 degrees of freedom (`--fitted 3`)."""
 import csv
 import json
 import sys
@@ -35,6 +37,8 @@ cmd = [p.engine, "discrepancy", "--measured", i.measured, "--verification", i.ve
        "--out", snakemake.output.discrepancy]
 with open(sensitivity) as f:
     has_runs = len(list(csv.reader(f))) > 1
+if "previous" in i.keys():
+    cmd += ["--fitted", "3"]
 if not root["testable"]:  # the root still absorbed the calibrated observables
     cmd += ["--calibrated", str(root["calibration_parameters"])]
 else:

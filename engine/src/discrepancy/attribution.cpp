@@ -9,14 +9,11 @@
 #include "repose/discrepancy/projection.hpp"
 
 namespace repose::discrepancy {
-namespace {
 
 std::optional<double> chi_square_p(double chi_square, int dof) {
   if (dof <= 0) return std::nullopt;
   return gsl_cdf_chisq_Q(chi_square, dof);
 }
-
-}  // namespace
 
 LinearFit weighted_least_squares(const Eigen::VectorXd& r, const Eigen::MatrixXd& weights,
                                  const Eigen::MatrixXd& design) {
@@ -73,7 +70,8 @@ Attribution attribute(const Eigen::VectorXd& r, const Eigen::MatrixXd& weights,
   a.calibration_parameters = static_cast<int>(calibration.cols());
   a.calibration_rank = projection.rank();
   a.chi_square_at_root = projection.whiten(r).squaredNorm();
-  a.p_at_root = chi_square_p(a.chi_square_at_root, a.observables);
+  a.dof_at_root = a.observables;
+  a.p_at_root = chi_square_p(a.chi_square_at_root, a.dof_at_root);
   a.base = weighted_least_squares(r, weights, calibration);
 
   const Eigen::VectorXd pr = projection.unabsorbed(r);

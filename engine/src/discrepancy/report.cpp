@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "repose/error.hpp"
 
 namespace repose::discrepancy {
@@ -129,6 +131,15 @@ DiscrepancyReport analyse(ResidualSet residuals, std::optional<SensitivitySplit>
     a.base.dof = static_cast<int>(n) - options.calibrated_without_sensitivity;
     if (a.base.dof <= 0) a.base.p.reset();
   }
+  if (options.fitted_parameters > 0) {
+    if (static_cast<int>(n) <= options.fitted_parameters)
+      throw InputError("command line", "--fitted",
+                       fmt::format("{} fitted parameters leave no degrees of freedom on {} "
+                                   "observables",
+                                   options.fitted_parameters, n));
+    a.dof_at_root = static_cast<int>(n) - options.fitted_parameters;
+    a.p_at_root = chi_square_p(a.chi_square_at_root, a.dof_at_root);
+  }
   report.decision = decide(a, deltas, options);
   return report;
 }
@@ -188,7 +199,7 @@ json to_json(const DiscrepancyReport& report) {
           {"chi_square",
            {{"at_root",
              {{"value", a.chi_square_at_root},
-              {"dof", a.observables},
+              {"dof", a.dof_at_root},
               {"p", optional_number(a.p_at_root)}}},
             {"after_refit",
              {{"value", a.base.chi_square},

@@ -330,3 +330,43 @@ TEST_CASE("repose discrepancy --calibrated: two angles solved for are untestable
     CHECK(run.err.find("--calibrated") != std::string::npos);
   }
 }
+
+TEST_CASE("repose discrepancy --fitted: runs at a point fitted to these data lose its dof",
+          "[discrepancy][cli]") {
+  // A recalibration round's runs are made at mu_s, mu_r, theta fitted to the same measured
+  // data, so their chi^2 as it stands is on n - 3 dof: the same value, a smaller p.
+  cli::Workdir w("fitted");
+  w.write("measured.csv", measured_csv());
+  w.write("verify.csv", verify_csv());
+  w.write("sens.csv", sens_csv());
+  const auto base = "discrepancy --measured " + w.path("measured.csv") + " --verification " +
+                    w.path("verify.csv") + " --sensitivity " + w.path("sens.csv") + " --out " +
+                    w.path("d.json");
+  REQUIRE(w.repose(base).exit_code == 0);
+  const json plain = json::parse(w.read("d.json"));
+  const auto run = w.repose(base + " --fitted 3");
+  INFO(run.err);
+  REQUIRE(run.exit_code == 0);
+  const json d = json::parse(w.read("d.json"));
+  const double chi2 = d["chi_square"]["at_root"]["value"];
+  CHECK(chi2 == Approx(plain["chi_square"]["at_root"]["value"].get<double>()).epsilon(1e-12));
+  CHECK(plain["chi_square"]["at_root"]["dof"] == 6);
+  CHECK(d["chi_square"]["at_root"]["dof"] == 3);
+  CHECK(d["chi_square"]["at_root"]["p"].get<double>() ==
+        Approx(gsl_cdf_chisq_Q(chi2, 3)).epsilon(1e-12));
+  CHECK(d["chi_square"]["at_root"]["p"].get<double>() <
+        plain["chi_square"]["at_root"]["p"].get<double>());
+  // The refit and the decision do not change: they already count their own parameters.
+  CHECK(d["chi_square"]["after_refit"] == plain["chi_square"]["after_refit"]);
+  CHECK(d["decision"] == plain["decision"]);
+  SECTION("as many fitted parameters as observables is refused") {
+    const auto bad = w.repose(base + " --fitted 6");
+    CHECK(bad.exit_code == 2);
+    CHECK(bad.err.find("--fitted") != std::string::npos);
+  }
+  SECTION("a fraction is refused") {
+    const auto bad = w.repose(base + " --fitted 1.5");
+    CHECK(bad.exit_code == 2);
+    CHECK(bad.err.find("--fitted") != std::string::npos);
+  }
+}

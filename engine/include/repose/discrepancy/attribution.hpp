@@ -30,6 +30,9 @@ struct LinearFit {
   Eigen::VectorXd corrected_residual;  // r - X b
 };
 
+// Upper tail of chi^2 on dof degrees of freedom; none at dof <= 0.
+std::optional<double> chi_square_p(double chi_square, int dof);
+
 // Throws std::invalid_argument when X is rank-deficient (a coefficient would be undefined).
 LinearFit weighted_least_squares(const Eigen::VectorXd& r, const Eigen::MatrixXd& weights,
                                  const Eigen::MatrixXd& design);
@@ -56,7 +59,8 @@ struct Attribution {
   int calibration_parameters = 0;  // columns of J
   int calibration_rank = 0;
   double chi_square_at_root = 0;    // r^T W r, nothing refitted
-  std::optional<double> p_at_root;  // against chi^2(n)
+  int dof_at_root = 0;              // n, less the parameters fitted to these data beforehand
+  std::optional<double> p_at_root;  // against chi^2(dof_at_root)
   LinearFit base;                   // r on J
   std::vector<CandidateScore> candidates;
 };

@@ -29,6 +29,10 @@ struct DecisionOptions {
   // sensitivities were not measured: the refit cannot be formed, but its degrees of freedom are
   // still n - calibrated (at most zero: untestable, not "unexplained").
   int calibrated_without_sensitivity = 0;
+  // Parameters already fitted to these measured data at the point where the verification runs
+  // were made (a recalibration round's mu_s, mu_r and theta): the residual as it stands then
+  // has n - fitted degrees of freedom, not n.
+  int fitted_parameters = 0;
 };
 
 struct Decision {
