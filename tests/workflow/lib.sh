@@ -25,6 +25,14 @@ containers_dir: $CONTAINERS
 results: $RESULTS
 YAML
 }
+# For the tests that run rules on their own inputs: a scratch folder $T removed on exit, the
+# test config, and the engine copy.
+scratch_setup() {
+  T=$(mktemp -d)
+  trap 'rm -rf "$T"' EXIT
+  write_test_config
+  mkdir -p "$WORK/engine" && cp "$ENGINE_SRC" "$ENGINE"
+}
 smoke() {  # snakemake with the smoke profile and the test config; extra arguments appended
   "$SNAKEMAKE" --profile workflow/profiles/smoke --configfile config/smoke.yaml "$WORK/test.yaml" "$@"
 }

@@ -2,10 +2,7 @@
 # A config or variety that does not validate stops the workflow before any simulation, with a
 # message that names the file and the field, and a non-zero exit.
 source "$(dirname "$0")/lib.sh"
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-write_test_config
-mkdir -p "$WORK/engine" && cp "$ENGINE_SRC" "$ENGINE"
+scratch_setup
 
 # 1. A schema violation in a config file: replicates must be an integer >= 1.
 printf 'results: %s/r1\ndesign:\n  replicates: 0\n' "$T" > "$T/bad.yaml"

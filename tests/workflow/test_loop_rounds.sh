@@ -6,10 +6,7 @@
 # the verification did (chi^2 9 against 5), so round 2 must stop, and the loop must report
 # "repair rejected", add nothing, and give the model before as the model after.
 source "$(dirname "$0")/lib.sh"
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-write_test_config
-mkdir -p "$WORK/engine" && cp "$ENGINE_SRC" "$ENGINE"
+scratch_setup
 printf 'results: %s/results\n' "$T" > "$T/rounds.yaml"
 LOOP=$T/results/tiny/loop
 mkdir -p "$LOOP/round1" "$LOOP/round2"

@@ -5,10 +5,7 @@
 # 0.6 fails, and a case with no hidden effect fails when an effect was added; over the null cases,
 # one flagged of one is P = alpha = 0.05 under Binomial(1, alpha).
 source "$(dirname "$0")/lib.sh"
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-write_test_config
-mkdir -p "$WORK/engine" && cp "$ENGINE_SRC" "$ENGINE"
+scratch_setup
 SYN=$T/results/synthetic
 mkdir -p "$SYN/answers"
 printf 'results: %s/results\n' "$T" > "$T/proof.yaml"
