@@ -1,6 +1,7 @@
 # The full-scale proof of the loop: synthetic measured data for Longdan No. 5's model with a
-# hidden effect, merged over config/paper.yaml (case names say nothing of what made them). Make the data, then calibrate a case as a variety
-# (its report's "Closing the loop" section shows the outcome):
+# hidden effect, merged over config/paper.yaml (case names say nothing of what made them). All of
+# it, resumable: bash scripts/prove-loop.sh. Or by hand: make the data, then calibrate a case as a
+# variety (its report's "Closing the loop" section shows the outcome):
 #   /usr/bin/snakemake synthetic_data --cores 2 --configfile config/synthetic_paper.yaml
 #   /usr/bin/snakemake --cores 2 --config varieties_dir=results/synthetic/varieties variety=longdan5_synthetic_a
 # (and _b, _c), then the verdicts against the answers (results/synthetic/proof.html):
