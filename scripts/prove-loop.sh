@@ -4,8 +4,9 @@
 # included), then judges them against their sealed answers (rule synthetic_proof).
 #   bash scripts/prove-loop.sh [--config FILE]... [--cores N] [-- SNAKEMAKE ARGS...]
 # The config files are merged in order over config/paper.yaml; the default is
-# config/synthetic_paper.yaml (the full scale: about 4 h of a 2-core machine). A second call carries on where the first stopped. The verdicts
-# land in <results>/synthetic/proof.html and proof.json.
+# config/synthetic_paper.yaml (the full scale: some 520 runs, about 6 h of a 2-core machine). A
+# second call carries on where the first stopped. The verdicts land in
+# <results>/synthetic/proof.html and proof.json.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 CONFIGS=()
@@ -16,7 +17,7 @@ while [ $# -gt 0 ]; do
     --config) CONFIGS+=("$2"); shift 2 ;;
     --cores) CORES=$2; shift 2 ;;
     --) shift; EXTRA=("$@"); break ;;
-    -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
     *) echo "prove-loop.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
