@@ -190,7 +190,9 @@ int run_discrepancy(const std::vector<std::string>& args) {
       {"root", root_text ? json(*root_text) : json(nullptr)},
       {"fit_sensitivity",
        opts.get("fit-sensitivity") ? json(*opts.get("fit-sensitivity")) : json(nullptr)},
-      {"alpha", options.alpha}};
+      {"alpha", options.alpha},
+      {"calibrated", options.calibrated_without_sensitivity},
+      {"fitted", options.fitted_parameters}};
   doc["engine_version"] = repose::engine_version();
   repose::write_text_atomically(out, doc.dump(2) + "\n");
   fmt::print("{}\n", report.decision.verdict);

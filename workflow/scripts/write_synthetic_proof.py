@@ -10,8 +10,8 @@ proof.json; proof.html shows the table and the figure.
 A null case can fail by chance: the loop's chi-square gate flags a residual with probability
 alpha when there is none. So over the cases with no hidden effect, proof.json also gives the
 count that were flagged and the binomial tail P(X >= count) for X ~ Binomial(cases, alpha): a
-small tail (below 0.05) says the gate flags null data more often than its level, a fault of the
-statistics rather than an unlucky draw (config/synthetic_null_smoke.yaml makes several)."""
+small tail (below 0.05) is evidence that the gate flags null data more often than its level
+allows, which an unlucky draw does not explain (config/synthetic_null_smoke.yaml makes several)."""
 import html
 import json
 import math

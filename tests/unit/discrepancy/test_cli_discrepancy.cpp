@@ -319,6 +319,7 @@ TEST_CASE("repose discrepancy --calibrated: two angles solved for are untestable
     CHECK(d["chi_square"]["after_refit"]["dof"] == 0);
     CHECK(d["chi_square"]["after_refit"]["p"].is_null());
     CHECK(d["chi_square"]["after_refit"]["calibration_parameters"] == 2);
+    CHECK(d["inputs"]["calibrated"] == 2);
     CHECK(d["decision"]["outcome"] == "untestable");
     // The residual at the root is still reported: 3 deg with se sqrt(1/3 + 1/3).
     CHECK(d["residuals"][0]["residual"].get<double>() == Approx(3.0));
@@ -352,6 +353,8 @@ TEST_CASE("repose discrepancy --fitted: runs at a point fitted to these data los
   CHECK(chi2 == Approx(plain["chi_square"]["at_root"]["value"].get<double>()).epsilon(1e-12));
   CHECK(plain["chi_square"]["at_root"]["dof"] == 6);
   CHECK(d["chi_square"]["at_root"]["dof"] == 3);
+  CHECK(d["inputs"]["fitted"] == 3);
+  CHECK(plain["inputs"]["fitted"] == 0);
   CHECK(d["chi_square"]["at_root"]["p"].get<double>() ==
         Approx(gsl_cdf_chisq_Q(chi2, 3)).epsilon(1e-12));
   CHECK(d["chi_square"]["at_root"]["p"].get<double>() <
