@@ -14,6 +14,7 @@ CORES=$(nproc)
 EXTRA=()
 while [ $# -gt 0 ]; do
   case "$1" in
+    --config|--cores) [ $# -ge 2 ] || { echo "prove-loop.sh: $1 needs a value" >&2; exit 2; } ;;&
     --config) CONFIGS+=("$2"); shift 2 ;;
     --cores) CORES=$2; shift 2 ;;
     --) shift; EXTRA=("$@"); break ;;

@@ -43,7 +43,7 @@ out=$("$SNAKEMAKE" "$LOOP/summary.json" --cores 1 --allowed-rules recalibrate lo
 if [ $rc -ne 0 ] || [ ! -s "$LOOP/summary.json" ]; then
   fail "loop rounds ran" "rc=$rc: $(tail -5 <<<"$out")"; finish
 fi
-/usr/bin/python3 - "$LOOP" <<'PY'
+checks=$(/usr/bin/python3 - "$LOOP" 2>&1 <<'PY'
 import csv, json, sys
 loop = sys.argv[1]
 r1 = json.load(open(f"{loop}/round1/recalibration.json"))
@@ -81,5 +81,12 @@ check(bool(rows) and all(r["after_mean"] == r["before_mean"] for r in rows),
       [(r["before_mean"], r["after_mean"]) for r in rows])
 sys.exit(1 if failed else 0)
 PY
-[ $? -eq 0 ] || FAILED=$((FAILED + 1))
+); rc=$?
+echo "$checks"
+if [ $rc -ne 0 ]; then
+  FAILED=$((FAILED + 1))
+  # run_all.sh counts FAIL lines: a check script that crashed printed none.
+  grep -q '^FAIL' <<<"$checks" \
+    || fail "loop rounds checks" "the check script failed: $(tail -2 <<<"$checks")"
+fi
 finish

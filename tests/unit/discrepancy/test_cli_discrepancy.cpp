@@ -115,17 +115,23 @@ std::string sens_csv(bool with_base = true, long seed_offset = 0) {
   return s;
 }
 
+// Writes the known measured, verification and sensitivity files into w; returns the command
+// that analyses them into d.json.
+std::string write_known_case(cli::Workdir& w) {
+  w.write("measured.csv", measured_csv());
+  w.write("verify.csv", verify_csv());
+  w.write("sens.csv", sens_csv());
+  return "discrepancy --measured " + w.path("measured.csv") + " --verification " +
+         w.path("verify.csv") + " --sensitivity " + w.path("sens.csv") + " --out " +
+         w.path("d.json");
+}
+
 }  // namespace
 
 TEST_CASE("repose discrepancy names the hidden effect and recovers its strength",
           "[discrepancy][cli]") {
   cli::Workdir w("known");
-  w.write("measured.csv", measured_csv());
-  w.write("verify.csv", verify_csv());
-  w.write("sens.csv", sens_csv());
-  const auto run = w.repose("discrepancy --measured " + w.path("measured.csv") +
-                            " --verification " + w.path("verify.csv") + " --sensitivity " +
-                            w.path("sens.csv") + " --out " + w.path("d.json"));
+  const auto run = w.repose(write_known_case(w));
   INFO(run.err);
   REQUIRE(run.exit_code == 0);
   const json d = json::parse(w.read("d.json"));
@@ -337,12 +343,7 @@ TEST_CASE("repose discrepancy --fitted: runs at a point fitted to these data los
   // A recalibration round's runs are made at mu_s, mu_r, theta fitted to the same measured
   // data, so their chi^2 as it stands is on n - 3 dof: the same value, a smaller p.
   cli::Workdir w("fitted");
-  w.write("measured.csv", measured_csv());
-  w.write("verify.csv", verify_csv());
-  w.write("sens.csv", sens_csv());
-  const auto base = "discrepancy --measured " + w.path("measured.csv") + " --verification " +
-                    w.path("verify.csv") + " --sensitivity " + w.path("sens.csv") + " --out " +
-                    w.path("d.json");
+  const auto base = write_known_case(w);
   REQUIRE(w.repose(base).exit_code == 0);
   const json plain = json::parse(w.read("d.json"));
   const auto run = w.repose(base + " --fitted 3");
