@@ -24,9 +24,26 @@ find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 # Sources are globbed so that adding a contact sub-model or an analysis step is adding a file.
 file(GLOB_RECURSE REPOSE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/engine/src/*.cpp)
 
+# What else a run's numbers depend on besides the sources: part of engine_simulation_hash().
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type)
+set(toolchain "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\n"
+    "build ${CMAKE_BUILD_TYPE}: ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type}}\n"
+    "native ${REPOSE_NATIVE}\nEigen ${Eigen3_VERSION}\nGSL ${GSL_VERSION}\nHDF5 ${HDF5_VERSION}\n")
+if(REPOSE_NATIVE)
+  # -march=native means a different instruction set (FMA, vector width) on another CPU.
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -march=native -Q --help=target
+                  OUTPUT_VARIABLE native_target ERROR_QUIET)
+  list(APPEND toolchain "${native_target}")
+endif()
+string(JOIN "" toolchain ${toolchain})
+file(WRITE ${PROJECT_BINARY_DIR}/generated/toolchain.txt.new "${toolchain}")
+file(COPY_FILE ${PROJECT_BINARY_DIR}/generated/toolchain.txt.new
+     ${PROJECT_BINARY_DIR}/generated/toolchain.txt ONLY_IF_DIFFERENT)
+
 set(SOURCE_IDENTITY_CPP ${PROJECT_BINARY_DIR}/generated/source_identity.cpp)
 add_custom_target(repose_source_identity
   COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${SOURCE_IDENTITY_CPP}
+          -DTOOLCHAIN=${PROJECT_BINARY_DIR}/generated/toolchain.txt
           -P ${PROJECT_SOURCE_DIR}/cmake/source_identity.cmake
   BYPRODUCTS ${SOURCE_IDENTITY_CPP}
   COMMENT "Hashing the engine sources")
@@ -69,4 +86,5 @@ if(REPOSE_TESTS)
     REPOSE_BINARY="$<TARGET_FILE:repose>")
   add_dependencies(repose_tests repose)
   catch_discover_tests(repose_tests)
+  add_test(NAME source_identity COMMAND bash ${PROJECT_SOURCE_DIR}/tests/build/test_source_identity.sh)
 endif()

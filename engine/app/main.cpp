@@ -21,7 +21,8 @@ void print_usage() {
   std::sort(cmds.begin(), cmds.end(), [](auto& a, auto& b) { return a.name < b.name; });
   fmt::print("repose {} — DEM calibration of corn kernels from angle-of-repose tests\n\n",
              repose::engine_version());
-  fmt::print("usage: repose COMMAND [ARGS...]   (repose COMMAND --help for details)\n\ncommands:\n");
+  fmt::print(
+      "usage: repose COMMAND [ARGS...]   (repose COMMAND --help for details)\n\ncommands:\n");
   for (const auto& c : cmds) fmt::print("  {:<12} {}\n", c.name, c.summary);
   fmt::print("  {:<12} {}\n", "version", "print engine version and git commit");
 }
@@ -34,8 +35,9 @@ int main(int argc, char** argv) {
   }
   const std::string name = argv[1];
   if (name == "version" || name == "--version") {
-    fmt::print("repose {} (git {}) (source {})\n", repose::engine_version(), repose::git_commit(),
-               repose::engine_source_hash());
+    fmt::print("repose {} (git {}) (source {}) (simulation {})\n", repose::engine_version(),
+               repose::git_commit(), repose::engine_source_hash(),
+               repose::engine_simulation_hash());
     return 0;
   }
   const std::vector<std::string> args(argv + 2, argv + argc);

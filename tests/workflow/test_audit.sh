@@ -7,6 +7,24 @@ AUDIT=${REPOSE_AUDIT:-$REPO/build/repose}
 out=$("$AUDIT" audit "$R" 2>&1); rc=$?
 [ $rc -eq 0 ] && pass "audit clean: $(tail -1 <<<"$out")" || fail "audit clean" "rc=$rc: $(head -5 <<<"$out")"
 
+# A run's provenance names the simulation digest it was made with, in its manifest and its file
+sim=$("$ENGINE" version | sed -n 's/.*(simulation \([0-9a-f]\{64\}\)).*/\1/p')
+h5=$(ls "$R"/runs/*/result.h5 | head -1)
+why=$(/usr/bin/python3 - "$h5" "$sim" "$ENGINE" <<'CHECK'
+import json, sys, h5py
+h5, sim, engine = sys.argv[1:]
+m = json.load(open(h5 + ".manifest.json"))
+with h5py.File(h5) as f:
+    meta = f["/meta"].attrs["engine_simulation_hash"]
+meta = meta.decode() if isinstance(meta, bytes) else str(meta)
+if m["engine"]["simulation_sha256"] != sim: print("manifest", m["engine"]["simulation_sha256"], "engine", sim)
+elif meta != sim: print("result.h5 /meta", meta, "engine", sim)
+elif any(i["path"] == engine for i in m["inputs"]): print("the engine is among its inputs")
+CHECK
+)
+[ -z "$why" ] && [ -n "$sim" ] && pass "a run records the simulation digest (manifest and /meta)" \
+  || fail "run provenance" "${why:-no simulation digest from $ENGINE version}"
+
 cp "$R/runs.csv" "$WORK/runs.csv.orig"
 sed -i '2s/,[0-9]\([0-9]\)\./,9\1./' "$R/runs.csv"   # one digit of one angle
 cmp -s "$R/runs.csv" "$WORK/runs.csv.orig" && sed -i '$ s/$/ /' "$R/runs.csv"

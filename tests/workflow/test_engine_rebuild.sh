@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
 # The engine is tracked by content: an identical rebuild (new file, new mtime, same bytes) re-runs
-# nothing; a changed engine re-runs every simulation.
+# nothing; a rebuild that changes only analysis code (same simulation hash) re-runs the fits and
+# not the simulations; a change to the simulating code (a new simulation hash) re-runs every one.
 source "$(dirname "$0")/lib.sh"
 [ -s "$R/report/index.html" ] || { fail "rebuild" "needs the smoke results (test_smoke_pipeline.sh)"; finish; }
+jobs_of() {  # rule, dry-run log: the rule's count in the job stats (0 if absent)
+  awk -v r="$1" '$1 == r {print $2}' "$2" | head -1 | grep . || echo 0
+}
 # Identical rebuild: replace the binary by a fresh copy of itself, newer than every result.
 cp "$ENGINE" "$ENGINE.new" && sleep 1 && touch "$ENGINE.new" && mv "$ENGINE.new" "$ENGINE"
 [ "$ENGINE" -nt "$R/runs.csv" ] || fail "rebuild" "engine not newer than the results"
@@ -12,15 +16,31 @@ if grep -q "Nothing to be done" "$WORK/rebuild-same.log"; then
 else
   fail "identical rebuild" "$(grep -A3 'Job stats' "$WORK/rebuild-same.log" | head -20)"
 fi
-# Changed engine: one more byte (ELF ignores trailing data, the binary still runs).
 cp "$ENGINE" "$WORK/engine/repose.orig"
+# A new binary with the same simulation hash, as a change to the fit alone makes: one more byte
+# (ELF ignores trailing data, the binary still runs).
 printf '\0' >> "$ENGINE"
-smoke --dry-run > "$WORK/rebuild-changed.log" 2>&1
-n=$(awk '$1 == "simulate" {print $2}' "$WORK/rebuild-changed.log" | head -1)
-if [ "${n:-0}" -ge 18 ]; then
-  pass "changed engine: $n simulations to re-run"
+smoke --dry-run > "$WORK/rebuild-analysis.log" 2>&1
+n_sim=$(jobs_of simulate "$WORK/rebuild-analysis.log")
+n_fit=$(jobs_of fit "$WORK/rebuild-analysis.log")
+if [ "$n_sim" -eq 0 ] && [ "$n_fit" -ge 2 ]; then
+  pass "analysis-only engine change: $n_fit fits and no simulation to re-run"
 else
-  fail "changed engine" "expected >= 18 simulate jobs, got '${n:-none}'"
+  fail "analysis-only engine change" "expected no simulate and >= 2 fit jobs, got $n_sim and $n_fit"
+fi
+# A new simulation hash, as a change to the contact law makes: the embedded digest rewritten in
+# place (same length, so the binary still runs).
+cp "$WORK/engine/repose.orig" "$ENGINE"
+sim=$("$ENGINE" version | sed -n 's/.*(simulation \([0-9a-f]\{64\}\)).*/\1/p')
+other=$(printf '%s' "$sim" | tr '0-9a-f' '1-9a-f0')
+perl -pi -e "s/$sim/$other/" "$ENGINE"
+"$ENGINE" version | grep -q "(simulation $other)" || fail "simulation change" "could not rewrite the embedded hash"
+smoke --dry-run > "$WORK/rebuild-changed.log" 2>&1
+n=$(jobs_of simulate "$WORK/rebuild-changed.log")
+if [ "$n" -ge 18 ]; then
+  pass "changed simulation code: $n simulations to re-run"
+else
+  fail "changed simulation code" "expected >= 18 simulate jobs, got '$n'"
 fi
 # Back to the engine the results were made with
 cp "$WORK/engine/repose.orig" "$ENGINE" && rm "$WORK/engine/repose.orig"

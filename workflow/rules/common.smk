@@ -14,6 +14,7 @@ from snakemake.utils import validate
 sys.path.insert(0, os.path.join(workflow.basedir, "scripts"))
 from design_points import design_points, verify_points  # noqa: E402
 from loop_points import read_points  # noqa: E402
+from provenance import engine_version_fields  # noqa: E402
 
 SCHEMA = os.path.join(workflow.basedir, "schemas", "config.schema.yaml")
 MANIFEST = ".manifest.json"
@@ -140,11 +141,18 @@ VARIETY_DIR = variety_dir()
 VARIETY_FILES = [os.path.join(VARIETY_DIR, f) for f in ("variety.json", "shapes.json", "measured.csv")]
 MEASURED = os.path.join(VARIETY_DIR, "measured.csv")
 CONTAINERS = config["design"]["containers"]
-# The engine binary is an ancient() input, tracked by its content hash in params: an identical
-# rebuild (newer mtime, same bytes) re-runs nothing; a changed engine re-runs every job that
-# calls it, through Snakemake's params rerun trigger.
+# The engine binary is an ancient() input, tracked by content in params: an identical rebuild
+# (newer mtime, same bytes) re-runs nothing; a changed engine re-runs the jobs that call it,
+# through Snakemake's params rerun trigger. The analysis jobs track the binary's SHA-256. The jobs
+# that make runs (check_variety, prepare, simulate, measure) track the simulation hash the binary
+# carries (cmake/source_identity.cmake): the sources less the analysis-only ones, and the
+# toolchain; so a change to the fit or the loop's statistics does not re-run the simulations.
 ENGINE = config["engine"]
 ENGINE_SHA256 = sha256_of(ENGINE)
+ENGINE_SIMULATION_SHA256 = engine_version_fields(ENGINE)["simulation_sha256"]
+if ENGINE_SIMULATION_SHA256 == "unknown":
+    config_error(["engine"], f"{ENGINE}: `repose version` names no simulation hash; "
+                 "rebuild the engine from this checkout")
 DESIGN = design_points(config["variety"], config["design"])
 DESIGN_BY_ID = {p["run_id"]: p for p in DESIGN}
 

@@ -13,7 +13,7 @@ rule check_variety:
         report_m=m(f"{R}/checks/variety.txt"),
     params:
         engine=ENGINE,
-        engine_sha256=ENGINE_SHA256,
+        engine_simulation_sha256=ENGINE_SIMULATION_SHA256,
         variety_dir=VARIETY_DIR,
     log:
         f"{R}/logs/check_variety.log",

@@ -25,7 +25,7 @@ rule prepare:
         run_m=m(f"{R}/{{stage}}/{{run_id}}/run.json"),
     params:
         engine=ENGINE,
-        engine_sha256=ENGINE_SHA256,
+        engine_simulation_sha256=ENGINE_SIMULATION_SHA256,
         variety_dir=VARIETY_DIR,
         static_friction=lambda wc: point(wc)["static_friction"],
         rolling_friction=lambda wc: point(wc)["rolling_friction"],
@@ -53,7 +53,7 @@ rule simulate:
         result_m=m(f"{R}/{{stage}}/{{run_id}}/result.h5"),
     params:
         engine=ENGINE,
-        engine_sha256=ENGINE_SHA256,
+        engine_simulation_sha256=ENGINE_SIMULATION_SHA256,
     threads: config["simulation"]["threads"]
     log:
         f"{R}/logs/simulate/{{stage}}/{{run_id}}.log",
@@ -75,7 +75,7 @@ rule measure:
         measurement_m=m(f"{R}/{{stage}}/{{run_id}}/measurement.json"),
     params:
         engine=ENGINE,
-        engine_sha256=ENGINE_SHA256,
+        engine_simulation_sha256=ENGINE_SIMULATION_SHA256,
     log:
         f"{R}/logs/measure/{{stage}}/{{run_id}}.log",
     benchmark:

@@ -70,14 +70,22 @@ def utc_now():
     return datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="milliseconds")
 
 
-def engine_identity(engine):
-    """Path, content hash, version and commit of the engine binary (`repose version`)."""
+def engine_version_fields(engine):
+    """`repose version`'s fields: version, git commit, source and simulation hashes."""
     out = subprocess.run([engine, "version"], check=True, capture_output=True, text=True).stdout
-    # "repose 0.1.0 (git <commit>)"
+    # "repose 0.1.0 (git <commit>) (source <sha256>) (simulation <sha256>)"
     words = out.replace("(", " ").replace(")", " ").split()
-    version = words[1] if len(words) > 1 else out.strip()
-    commit = words[words.index("git") + 1] if "git" in words else "unknown"
-    return {"path": engine, "sha256": sha256_file(engine), "version": version, "git_commit": commit}
+
+    def after(key):
+        return words[words.index(key) + 1] if key in words[:-1] else "unknown"
+
+    return {"version": words[1] if len(words) > 1 else out.strip(), "git_commit": after("git"),
+            "source_sha256": after("source"), "simulation_sha256": after("simulation")}
+
+
+def engine_identity(engine):
+    """Path, content hash, version, commit and embedded source hashes of the engine binary."""
+    return {"path": engine, "sha256": sha256_file(engine), **engine_version_fields(engine)}
 
 
 class Log:
@@ -148,15 +156,19 @@ class Job:
             if a + MANIFEST_SUFFIX not in manifests:
                 raise SystemExit(f"workflow bug: rule {smk.rule} output {a} has no declared manifest")
         artefacts += [p for p in side_files if os.path.exists(p)]
-        seen, inputs = set(), []
+        params = _plain(dict(smk.params.items()))
+        engine = smk.params.get("engine") if hasattr(smk.params, "get") else None
+        ident = engine_identity(engine) if engine else None
+        # A job that tracks the engine's simulation hash is kept across rebuilds that change only
+        # analysis code: its binary is recorded under "engine" (sha256 and simulation_sha256),
+        # not as an input the audit would then call stale.
+        seen = {engine} if engine and "engine_simulation_sha256" in params else set()
+        inputs = []
         for p in [str(p) for p in smk.input] + self.extra_inputs:
             if p in seen or p.endswith(MANIFEST_SUFFIX):
                 continue
             seen.add(p)
             inputs.append({"path": p, "sha256": sha256_file(p)})
-        params = _plain(dict(smk.params.items()))
-        engine = smk.params.get("engine") if hasattr(smk.params, "get") else None
-        ident = engine_identity(engine) if engine else None
         for a in artefacts:
             m = {
                 "schema": SCHEMA,

@@ -5,8 +5,13 @@
 #include <string>
 
 namespace repose {
-inline const char* engine_version() { return REPOSE_VERSION; }
+inline const char* engine_version() {
+  return REPOSE_VERSION;
+}
 const char* engine_source_hash();  // generated at build time (cmake/source_identity.cmake)
+// The same for what a run's result depends on: the sources less the analysis-only ones, and the
+// toolchain. The workflow's simulation jobs track this one (cmake/source_identity.cmake).
+const char* engine_simulation_hash();
 // "git rev-parse HEAD" of the source checkout (with "-dirty" if engine sources are modified),
 // or "unknown" where there is no checkout.
 const std::string& git_commit();

@@ -87,6 +87,7 @@ void ResultWriter::finish(const Solver& s, const TimeSeries& ts, const RunSummar
   write_string_attribute(meta, "engine_version", engine_version());
   write_string_attribute(meta, "git_commit", git_commit());
   write_string_attribute(meta, "engine_source_hash", engine_source_hash());
+  write_string_attribute(meta, "engine_simulation_hash", engine_simulation_hash());
   write_string_attribute(meta, "run_name", spec_.name);
   write_string_attribute(meta, "input_file", spec_.input_file);
   write_string_attribute(meta, "input_json", spec_.input.dump());
