@@ -41,6 +41,11 @@ loop:
   # quadratic surfaces fitted over the design runs to every measured observable (no runs, and
   # far less noise than a few pairs); "runs", common-seed finite differences at the root.
   calibration_sensitivity: surfaces
+  # The gate's refit of mu_s, mu_r at the root (docs/discrepancy.md): "linear", one linear step
+  # about the root; "surfaces", nonlinear on the fitted surfaces inside the design's range (a
+  # root far from the best point then no longer overstates chi^2). Linear until "surfaces" has
+  # been judged on fresh null draws.
+  base_refit: linear
   steps:                # steps of the calibration parameters: the unit the sensitivities are
     static_friction: 0.1  # reported in, and for "runs" the finite-difference steps, large enough
     rolling_friction: 0.02  # to stand out of the replicate noise (~2-3 deg a run at full scale)

@@ -13,6 +13,7 @@
 #include "repose/analysis/fit_json.hpp"
 #include "repose/atomic_file.hpp"
 #include "repose/discrepancy/report.hpp"
+#include "repose/discrepancy/surface_refit.hpp"
 #include "repose/discrepancy/surface_sensitivity.hpp"
 #include "repose/error.hpp"
 #include "repose/version.hpp"
@@ -26,7 +27,7 @@ constexpr const char* kUsage =
     R"(usage: repose discrepancy --measured measured.csv --verification verify.csv --out discrepancy.json
                           [--sensitivity sens.csv] [--fit CONTAINER=fit.json]... [--root x1,x2]
                           [--fit-sensitivity D1,D2] [--alpha 0.05] [--calibrated K]
-                          [--fitted K]
+                          [--fitted K] [--base-refit linear|surfaces --box a1,b1,a2,b2]
 
 Residual (measured mean - verification mean) on every observable both files have, with its
 noise; chi^2 against noise; with --sensitivity (common-seed finite differences: rows
@@ -41,7 +42,10 @@ the candidates' rows. --calibrated K (without --sensitivity): the root was solve
 of these observables, so the residual has n - K degrees of freedom (untestable at <= 0).
 --fitted K: the verification runs were made at a point already fitted to these measured data
 with K parameters (a recalibration round's), so chi^2 as it stands has n - K degrees of freedom.
-See docs/discrepancy.md.
+--base-refit surfaces (needs --fit-sensitivity): the base model's mu_s, mu_r are refitted on the
+fitted surfaces themselves, nonlinearly, inside the box a1 <= mu_s <= b1, a2 <= mu_r <= b2
+(the design's range), and the attribution is made about that point; the default, linear, is
+one linear step about the root. See docs/discrepancy.md.
 )";
 
 using repose::app::read_json_file;
@@ -54,6 +58,37 @@ Eigen::Vector2d parse_pair(const std::string& text, const std::string& option) {
   }
   return {repose::app::parse_number(text.substr(0, comma), option),
           repose::app::parse_number(text.substr(comma + 1), option)};
+}
+
+FactorBox parse_box(const std::string& text) {
+  std::vector<double> v;
+  std::size_t start = 0;
+  while (true) {
+    const auto comma = text.find(',', start);
+    v.push_back(repose::app::parse_number(text.substr(start, comma - start), "--box"));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (v.size() != 4 || !(v[0] < v[1] && v[2] < v[3]))
+    throw repose::InputError("command line", "--box",
+                             "expected a1,b1,a2,b2 with a1 < b1 and a2 < b2, got '" + text + "'");
+  return {{v[0], v[2]}, {v[1], v[3]}};
+}
+
+// --base-refit surfaces: mu_s, mu_r refitted on the surfaces, inside the box.
+Relinearisation refit_base(const ResidualSet& residuals,
+                           const std::vector<ObservableSurface>& surfaces,
+                           const Eigen::Vector2d& root, const FactorBox& box) {
+  std::vector<repose::analysis::QuadraticSurface> ordered;
+  for (const auto& r : residuals.rows)
+    ordered.push_back(surface_for(r.key, surfaces, "--fit").surface);
+  if ((root.array() < box.lower.array()).any() || (root.array() > box.upper.array()).any())
+    throw repose::InputError(
+        "command line", "--box",
+        fmt::format("the root ({}, {}) lies outside the box", root[0], root[1]));
+  const auto fit =
+      refit_on_surfaces(residuals.residuals(), residuals.weights(), ordered, root, box);
+  return {root, fit.point, fit.residual, fit.on_boundary};
 }
 
 // The --fit surfaces, keyed by container and the fit's response (its observable).
@@ -125,10 +160,11 @@ std::optional<SensitivitySplit> sensitivities(const std::optional<std::string>& 
 }
 
 int run_discrepancy(const std::vector<std::string>& args) {
-  const repose::app::Options opts(args,
-                                  {"measured", "verification", "sensitivity", "root",
-                                   "fit-sensitivity", "alpha", "calibrated", "fitted", "out"},
-                                  {"fit"});
+  const repose::app::Options opts(
+      args,
+      {"measured", "verification", "sensitivity", "root", "fit-sensitivity", "alpha", "calibrated",
+       "fitted", "base-refit", "box", "out"},
+      {"fit"});
   if (opts.help()) {
     fmt::print("{}", kUsage);
     return 0;
@@ -174,11 +210,30 @@ int run_discrepancy(const std::vector<std::string>& args) {
   }
   const Eigen::Vector2d root =
       root_text ? parse_pair(*root_text, "--root") : Eigen::Vector2d::Zero();
+  const std::string base_refit = opts.get("base-refit").value_or("linear");
+  if (base_refit != "linear" && base_refit != "surfaces")
+    throw repose::InputError("command line", "--base-refit",
+                             "expected 'linear' or 'surfaces', got '" + base_refit + "'");
+  std::optional<Relinearisation> relinearisation;
+  if (base_refit == "surfaces") {
+    if (!fit_steps)
+      throw repose::InputError("command line", "--base-refit",
+                               "'surfaces' needs --fit-sensitivity (and its --fit, --root)");
+    const auto box = opts.get("box");
+    if (!box)
+      throw repose::InputError("command line", "--box", "required with --base-refit surfaces");
+    relinearisation = refit_base(residuals, surfaces, root, parse_box(*box));
+  } else if (opts.get("box")) {
+    throw repose::InputError("command line", "--box", "only with --base-refit surfaces");
+  }
   const auto sens_path = opts.get("sensitivity");
-  auto split = sensitivities(sens_path, fit_steps, surfaces, root, residuals);
+  // The calibration columns are the surfaces' gradients where the attribution is made.
+  auto split = sensitivities(sens_path, fit_steps, surfaces,
+                             relinearisation ? relinearisation->point : root, residuals);
   auto splits = error_splits(surfaces, root, residuals);
-  DiscrepancyReport report = analyse(std::move(residuals), std::move(split),
-                                     sens_path.value_or("--fit-sensitivity"), options);
+  DiscrepancyReport report =
+      analyse(std::move(residuals), std::move(split), sens_path.value_or("--fit-sensitivity"),
+              options, std::move(relinearisation));
   report.error_splits = std::move(splits);
 
   json doc = to_json(report);
@@ -192,7 +247,9 @@ int run_discrepancy(const std::vector<std::string>& args) {
        opts.get("fit-sensitivity") ? json(*opts.get("fit-sensitivity")) : json(nullptr)},
       {"alpha", options.alpha},
       {"calibrated", options.calibrated_without_sensitivity},
-      {"fitted", options.fitted_parameters}};
+      {"fitted", options.fitted_parameters},
+      {"base_refit", base_refit},
+      {"box", opts.get("box") ? json(*opts.get("box")) : json(nullptr)}};
   doc["engine_version"] = repose::engine_version();
   repose::write_text_atomically(out, doc.dump(2) + "\n");
   fmt::print("{}\n", report.decision.verdict);

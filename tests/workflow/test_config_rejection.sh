@@ -32,6 +32,15 @@ else
   fail "config level" "rc=$rc, output: $(tail -5 <<<"$out")"
 fi
 
+# 3b. The gate's refit on the surfaces without the surfaces' sensitivities.
+printf 'results: %s/r3b\nloop:\n  base_refit: surfaces\n  calibration_sensitivity: runs\n' "$T" > "$T/refit.yaml"
+out=$("$SNAKEMAKE" --cores 1 --configfile "$WORK/test.yaml" "$T/refit.yaml" 2>&1); rc=$?
+if [ $rc -ne 0 ] && grep -q "refit.yaml" <<<"$out" && grep -q "loop.base_refit" <<<"$out"; then
+  pass "config: loop.base_refit surfaces without surface sensitivities, rejected"
+else
+  fail "config base_refit" "rc=$rc, output: $(tail -5 <<<"$out")"
+fi
+
 # 4. A broken variety: a negative mix weight. `repose variety check` names the file and field;
 #    no run file and no simulation result may exist afterwards.
 mkdir -p "$T/varieties"

@@ -87,6 +87,9 @@ def check_inputs():
     effects = [c["effect"] for c in config["loop"]["candidates"]]
     if len(set(effects)) != len(effects):
         config_error(["loop", "candidates"], f"an effect is listed twice: {effects}")
+    if config["loop"]["base_refit"] == "surfaces" and config["loop"]["calibration_sensitivity"] != "surfaces":
+        config_error(["loop", "base_refit"], "'surfaces' refits on the surfaces, so it needs "
+                     "loop.calibration_sensitivity: surfaces")
     if config["loop"]["pairs"] > config["verify"]["replicates"]:
         config_error(["loop", "pairs"], f"{config['loop']['pairs']} pairs need as many verification "
                      f"replicates (verify.replicates is {config['verify']['replicates']}): the "
@@ -154,6 +157,9 @@ if ENGINE_SIMULATION_SHA256 == "unknown":
     config_error(["engine"], f"{ENGINE}: `repose version` names no simulation hash; "
                  "rebuild the engine from this checkout")
 DESIGN = design_points(config["variety"], config["design"])
+# The design's range, "a1,b1,a2,b2" for (mu_s, mu_r): where the surfaces were fitted.
+DESIGN_BOX = ",".join(repr(float(bound(config["design"][factor])))
+                      for factor in ("static_friction", "rolling_friction") for bound in (min, max))
 DESIGN_BY_ID = {p["run_id"]: p for p in DESIGN}
 
 

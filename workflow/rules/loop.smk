@@ -97,6 +97,8 @@ rule discrepancy:
         engine_sha256=ENGINE_SHA256,
         alpha=config["loop"]["alpha"],
         steps=config["loop"]["steps"],
+        base_refit=config["loop"]["base_refit"],
+        box=DESIGN_BOX,
     log:
         f"{R}/logs/loop/discrepancy.log",
     benchmark:

@@ -47,6 +47,10 @@ else:
     if root["calibration_sensitivity"] == "surfaces":
         steps = p.steps
         cmd += ["--fit-sensitivity", f"{steps['static_friction']!r},{steps['rolling_friction']!r}"]
+        # The gate's nonlinear refit is made at the root only: a round's point may lie beyond
+        # the design's range, where the surfaces were not fitted.
+        if getattr(p, "base_refit", "linear") == "surfaces" and "previous" not in i.keys():
+            cmd += ["--base-refit", "surfaces", "--box", p.box]
 for fit in i.fits:
     with open(fit) as f:
         container = json.load(f)["container"]

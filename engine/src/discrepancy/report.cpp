@@ -104,7 +104,8 @@ json split_json(const ErrorSplit& s) {
 }  // namespace
 
 DiscrepancyReport analyse(ResidualSet residuals, std::optional<SensitivitySplit> sensitivities,
-                          const std::string& sensitivity_source, const DecisionOptions& options) {
+                          const std::string& sensitivity_source, const DecisionOptions& options,
+                          std::optional<Relinearisation> relinearisation) {
   const Eigen::Index n = static_cast<Eigen::Index>(residuals.rows.size());
   Eigen::MatrixXd j(n, 0);
   std::vector<CandidateSignature> candidates;
@@ -116,16 +117,34 @@ DiscrepancyReport analyse(ResidualSet residuals, std::optional<SensitivitySplit>
       deltas.push_back(c.delta);
     }
   }
-  DiscrepancyReport report{std::move(residuals), std::move(sensitivities), {}, {}, {}};
+  if (relinearisation && (!sensitivities || sensitivities->calibration.size() != 2 ||
+                          relinearisation->residual.size() != n))
+    throw std::invalid_argument("analyse: a relinearisation needs two calibration columns");
+  DiscrepancyReport report{std::move(residuals), std::move(sensitivities), {}, {}, {}, {}};
+  const Eigen::VectorXd at_root = report.residuals.residuals();
+  const Eigen::MatrixXd weights = report.residuals.weights();
   try {
     report.attribution =
-        attribute(report.residuals.residuals(), report.residuals.weights(), j, candidates);
+        attribute(relinearisation ? relinearisation->residual : at_root, weights, j, candidates);
   } catch (const std::invalid_argument&) {
     throw InputError(sensitivity_source, "parameter",
                      "the sensitivities to the calibration parameters are linearly dependent on "
                      "these observables, so they cannot be refitted separately");
   }
   auto& a = report.attribution;
+  if (relinearisation) {
+    a.chi_square_at_root = at_root.dot(weights * at_root);
+    a.p_at_root = chi_square_p(a.chi_square_at_root, a.dof_at_root);
+    // Every fit's calibration coefficients counted from the root: point - root, in steps.
+    for (int k = 0; k < 2; ++k) {
+      const double shift = (relinearisation->point[k] - relinearisation->root[k]) /
+                           report.sensitivities->calibration[k].delta;
+      a.base.coefficients[k] += shift;
+      for (auto& c : a.candidates)
+        if (c.augmented) c.augmented->coefficients[k] += shift;
+    }
+    report.relinearisation = std::move(relinearisation);
+  }
   if (!report.sensitivities && options.calibrated_without_sensitivity > 0) {
     a.calibration_parameters = options.calibrated_without_sensitivity;
     a.base.dof = static_cast<int>(n) - options.calibrated_without_sensitivity;
@@ -193,6 +212,12 @@ json to_json(const DiscrepancyReport& report) {
   for (const auto& s : report.error_splits) splits.push_back(split_json(s));
   const auto& d = report.decision;
   const LinearFit& final_fit = d.chosen ? *a.candidates[*d.chosen].augmented : a.base;
+  json base_refit = fit_json(a.base, calibration, set);
+  base_refit["method"] = report.relinearisation ? "surfaces" : "linear";
+  if (const auto& l = report.relinearisation) {
+    base_refit["point"] = {l->point[0], l->point[1]};
+    base_refit["point_on_boundary"] = l->on_boundary;
+  }
   return {{"schema", kDiscrepancySchema},
           {"residuals", residuals},
           {"not_simulated", not_simulated},
@@ -208,7 +233,7 @@ json to_json(const DiscrepancyReport& report) {
               {"calibration_parameters", a.calibration_parameters}}}}},
           {"error_split", splits},
           {"calibration", calibration_json},
-          {"base_refit", fit_json(a.base, calibration, set)},
+          {"base_refit", base_refit},
           {"candidates", candidates},
           {"decision",
            {{"outcome", outcome_name(d.outcome)},

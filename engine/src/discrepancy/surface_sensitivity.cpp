@@ -23,6 +23,8 @@ analysis::QuadraticCoefficients basis_derivative(int k, double x1, double x2) {
   return d;
 }
 
+}  // namespace
+
 const ObservableSurface& surface_for(const ObservableKey& key,
                                      const std::vector<ObservableSurface>& surfaces,
                                      const std::string& option) {
@@ -50,8 +52,6 @@ const ObservableSurface& surface_for(const ObservableKey& key,
   }
   return *found;
 }
-
-}  // namespace
 
 std::vector<Sensitivity> surface_sensitivities(const std::vector<ObservableKey>& keys,
                                                const std::vector<ObservableSurface>& surfaces,

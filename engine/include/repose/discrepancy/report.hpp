@@ -19,18 +19,31 @@ inline constexpr const char* kDiscrepancySchema = "repose.discrepancy/1";
 inline const std::vector<std::string> kCalibrationParameters = {"static_friction",
                                                                 "rolling_friction"};
 
+// The base refit made on the surfaces (surface_refit.hpp), about which the attribution is made.
+struct Relinearisation {
+  Eigen::Vector2d root;
+  Eigen::Vector2d point;
+  Eigen::VectorXd residual;  // at the point, in the order of the residuals
+  bool on_boundary = false;
+};
+
 struct DiscrepancyReport {
   ResidualSet residuals;
   std::optional<SensitivitySplit> sensitivities;  // none: parameters held at the root
   Attribution attribution;
   Decision decision;
   std::vector<ErrorSplit> error_splits;
+  std::optional<Relinearisation> relinearisation;  // none: the linear step about the root
 };
 
 // Without sensitivities the attribution has no calibration columns and no candidates. Throws
 // InputError naming `sensitivity_source` when the calibration sensitivities are collinear.
+// With a relinearisation (its sensitivities' calibration columns taken at its point) the
+// attribution is made about the point, chi^2 at the root stays the root's, and every fit's
+// calibration changes are counted from the root, as without one.
 DiscrepancyReport analyse(ResidualSet residuals, std::optional<SensitivitySplit> sensitivities,
-                          const std::string& sensitivity_source, const DecisionOptions& options);
+                          const std::string& sensitivity_source, const DecisionOptions& options,
+                          std::optional<Relinearisation> relinearisation = std::nullopt);
 
 nlohmann::json to_json(const DiscrepancyReport& report);
 

@@ -22,6 +22,12 @@ struct ObservableSurface {
   std::string source;  // the fit file, for errors
 };
 
+// The one surface of `key`, with a covariance. Throws InputError naming `option` when it has
+// none or two, or naming the fit file when its covariance is missing.
+const ObservableSurface& surface_for(const ObservableKey& key,
+                                     const std::vector<ObservableSurface>& surfaces,
+                                     const std::string& option);
+
 // One sensitivity per calibration parameter (x1, then x2), in the order of `keys`:
 // change = d y / d x_k at `root` times steps[k], its standard error from the surface's
 // coefficient covariance, pairs 0 (no runs are paired). Throws InputError naming
