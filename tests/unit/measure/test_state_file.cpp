@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string>
+
+#include <unistd.h>
 
 #include "repose/error.hpp"
 #include "repose/measure/state_file.hpp"
@@ -12,10 +15,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// One folder per process: CTest runs the cases of this file side by side, and the round trip
+// checks that its folder holds no temporary name, which another case's write may be using.
 fs::path scratch(const std::string& name) {
-  auto dir = fs::temp_directory_path() / "repose_state_file_test";
-  fs::create_directories(dir);
-  return dir / name;
+  struct Folder {  // removed when the process ends
+    fs::path path =
+        fs::temp_directory_path() / ("repose_state_file_test_" + std::to_string(::getpid()));
+    Folder() { fs::create_directories(path); }
+    ~Folder() { fs::remove_all(path); }
+  };
+  static const Folder folder;
+  return folder.path / name;
 }
 
 StateFileContents two_spheres() {
