@@ -4,42 +4,38 @@
 source "$(dirname "$0")/lib.sh"
 scratch_setup
 
+# rejected NAME CONFIG TEXT...: the config file stops the workflow, exit non-zero, with a message
+# naming the file and every TEXT (the field).
+rejected() {
+  local name=$1 file=$2 ok=1
+  shift 2
+  out=$("$SNAKEMAKE" --cores 1 --configfile "$WORK/test.yaml" "$file" 2>&1); rc=$?
+  [ $rc -ne 0 ] && grep -q "$file" <<<"$out" || ok=0
+  for text in "$@"; do grep -q "$text" <<<"$out" || ok=0; done
+  [ $ok -eq 1 ] && pass "$name" || fail "$name" "rc=$rc, output: $(tail -5 <<<"$out")"
+}
+
 # 1. A schema violation in a config file: replicates must be an integer >= 1.
 printf 'results: %s/r1\ndesign:\n  replicates: 0\n' "$T" > "$T/bad.yaml"
-out=$("$SNAKEMAKE" --cores 1 --configfile "$WORK/test.yaml" "$T/bad.yaml" 2>&1); rc=$?
-if [ $rc -ne 0 ] && grep -q "bad.yaml" <<<"$out" && grep -q "design.replicates" <<<"$out"; then
-  pass "schema: replicates 0 rejected naming $T/bad.yaml and design.replicates"
-else
-  fail "schema" "rc=$rc, output: $(tail -5 <<<"$out")"
-fi
+rejected "schema: replicates 0 rejected naming $T/bad.yaml and design.replicates" "$T/bad.yaml" \
+  "design.replicates"
 [ ! -e "$T/r1" ] && pass "schema: nothing written" || fail "schema" "results written"
 
 # 2. An unknown key (a typo must not silently keep a default).
 printf 'results: %s/r2\nverify:\n  replicate: 3\n' "$T" > "$T/typo.yaml"
-out=$("$SNAKEMAKE" --cores 1 --configfile "$WORK/test.yaml" "$T/typo.yaml" 2>&1); rc=$?
-if [ $rc -ne 0 ] && grep -q "typo.yaml" <<<"$out" && grep -q "'verify'" <<<"$out" && grep -q "replicate" <<<"$out"; then
-  pass "schema: unknown key verify.replicate rejected naming the file"
-else
-  fail "schema typo" "rc=$rc, output: $(tail -5 <<<"$out")"
-fi
+rejected "schema: unknown key verify.replicate rejected naming the file" "$T/typo.yaml" \
+  "'verify'" "replicate"
 
 # 3. A fixed figure level that is not a design level (checked beyond the schema).
 printf 'results: %s/r3\nfigures:\n  fixed_static_friction: 0.2\n' "$T" > "$T/level.yaml"
-out=$("$SNAKEMAKE" --cores 1 --configfile "$WORK/test.yaml" "$T/level.yaml" 2>&1); rc=$?
-if [ $rc -ne 0 ] && grep -q "level.yaml" <<<"$out" && grep -q "figures.fixed_static_friction" <<<"$out"; then
-  pass "config: figures.fixed_static_friction not a design level, rejected"
-else
-  fail "config level" "rc=$rc, output: $(tail -5 <<<"$out")"
-fi
+rejected "config: figures.fixed_static_friction not a design level, rejected" "$T/level.yaml" \
+  "figures.fixed_static_friction"
 
 # 3b. The gate's refit on the surfaces without the surfaces' sensitivities.
-printf 'results: %s/r3b\nloop:\n  base_refit: surfaces\n  calibration_sensitivity: runs\n' "$T" > "$T/refit.yaml"
-out=$("$SNAKEMAKE" --cores 1 --configfile "$WORK/test.yaml" "$T/refit.yaml" 2>&1); rc=$?
-if [ $rc -ne 0 ] && grep -q "refit.yaml" <<<"$out" && grep -q "loop.base_refit" <<<"$out"; then
-  pass "config: loop.base_refit surfaces without surface sensitivities, rejected"
-else
-  fail "config base_refit" "rc=$rc, output: $(tail -5 <<<"$out")"
-fi
+printf 'results: %s/r3b\nloop:\n  base_refit: surfaces\n  calibration_sensitivity: runs\n' "$T" \
+  > "$T/refit.yaml"
+rejected "config: loop.base_refit surfaces without surface sensitivities, rejected" \
+  "$T/refit.yaml" "loop.base_refit"
 
 # 4. A broken variety: a negative mix weight. `repose variety check` names the file and field;
 #    no run file and no simulation result may exist afterwards.
