@@ -6,7 +6,9 @@
 # The config files are merged in order over config/paper.yaml; the default is
 # config/synthetic_paper.yaml (the full scale: some 520 runs, about 6 h of a 2-core machine). A
 # second call carries on where the first stopped. The verdicts land in
-# <results>/synthetic/proof.html and proof.json.
+# <results>/synthetic/proof.html and proof.json. A rebuilt engine with the same simulation digest
+# (docs/workflow.md) keeps every run made so far; a run killed midway leaves a lock that the next
+# call lifts.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 CONFIGS=()
@@ -18,7 +20,7 @@ while [ $# -gt 0 ]; do
     --config) CONFIGS+=("$2"); shift 2 ;;
     --cores) CORES=$2; shift 2 ;;
     --) shift; EXTRA=("$@"); break ;;
-    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
     *) echo "prove-loop.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -40,6 +42,19 @@ print(c['results'], ' '.join(x['name'] for x in c.get('synthetic', {}).get('case
 [ -n "${CASES:-}" ] || { echo "prove-loop.sh: ${CONFIGS[*]}: no synthetic.cases" >&2; exit 2; }
 bash scripts/reproduce.sh --build-only --cores "$CORES"
 BUILD=${REPOSE_BUILD_DIR:-build}
+# A run killed with the session leaves Snakemake's lock behind; with no Snakemake working in
+# this folder any more, the lock is stale and is lifted (a live one is left to stop us).
+if [ -n "$(ls -A .snakemake/locks 2>/dev/null)" ]; then
+  here=$(pwd -P) live=0
+  for pid in $(pgrep -f snakemake || true); do
+    [ "$pid" != $$ ] && [ "$(readlink "/proc/$pid/cwd" 2>/dev/null)" = "$here" ] && live=1
+  done
+  if [ $live -eq 0 ]; then
+    echo "== lifting the stale lock of a killed run"
+    /usr/bin/snakemake --unlock --cores 1 --configfile "${CONFIGS[@]}" --config engine="$BUILD/repose" \
+      > /dev/null
+  fi
+fi
 smk() {  # target, then config pairs
   local target=$1; shift
   /usr/bin/snakemake "$target" --cores "$CORES" --configfile "${CONFIGS[@]}" --rerun-incomplete \
