@@ -33,8 +33,16 @@ def loop_section(discrepancy, before_after, summary, root_choice):
         ["container", "observable", "unit", "measured mean ± sd (n)", "simulated mean ± sd (n)",
          "residual ± se", "z"], rows, left=3))
     chi = d["chi_square"]
+    refit = d["base_refit"]
+    how = ""  # how μs, μr were refitted, when they were
+    if refit.get("method") == "surfaces":
+        how = (f" on the fitted surfaces, to ({fmt(refit['point'][0], 3)}, "
+               f"{fmt(refit['point'][1], 3)})"
+               + (" on the design's bound," if refit["point_on_boundary"] else ","))
+    elif d.get("calibration"):  # sensitivities to μs, μr: a refit was made
+        how = " by one linear step,"
     out.append(f"<p>χ² at the root {fmt(chi['at_root']['value'])} on {chi['at_root']['dof']} dof "
-               f"(p {_p(chi['at_root']['p'])}); after refitting μs, μr "
+               f"(p {_p(chi['at_root']['p'])}); after refitting μs, μr{how} "
                f"{fmt(chi['after_refit']['value'])} on {chi['after_refit']['dof']} dof "
                f"(p {_p(chi['after_refit']['p'])}).</p>")
     if d["error_split"]:
