@@ -51,8 +51,8 @@ if [ -n "$(ls -A .snakemake/locks 2>/dev/null)" ]; then
   done
   if [ $live -eq 0 ]; then
     echo "== lifting the stale lock of a killed run"
-    /usr/bin/snakemake --unlock --cores 1 --configfile "${CONFIGS[@]}" --config engine="$BUILD/repose" \
-      > /dev/null
+    /usr/bin/snakemake --unlock --cores 1 --configfile "${CONFIGS[@]}" \
+      --config engine="$BUILD/repose" > /dev/null
   fi
 fi
 smk() {  # target, then config pairs

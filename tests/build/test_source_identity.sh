@@ -39,5 +39,6 @@ check "toolchain change: source hash stays" '[ "$src3" = "$src2" ]'
 echo '#include "repose/analysis/sample_stats.hpp"' >> "$T/engine/src/measure/envelope.cpp"
 out=$(hashes)
 check "simulation source including an analysis header is refused" '[ "$out" = error ]'
-check "the refusal names the file" 'grep -q "engine/src/measure/envelope.cpp: includes an analysis-only header" "$T/log"'
+check "the refusal names the file" \
+  'grep -q "engine/src/measure/envelope.cpp: includes an analysis-only header" "$T/log"'
 [ "$failures" -eq 0 ]

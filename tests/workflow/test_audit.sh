@@ -17,9 +17,13 @@ m = json.load(open(h5 + ".manifest.json"))
 with h5py.File(h5) as f:
     meta = f["/meta"].attrs["engine_simulation_hash"]
 meta = meta.decode() if isinstance(meta, bytes) else str(meta)
-if m["engine"]["simulation_sha256"] != sim: print("manifest", m["engine"]["simulation_sha256"], "engine", sim)
-elif meta != sim: print("result.h5 /meta", meta, "engine", sim)
-elif any(i["path"] == engine for i in m["inputs"]): print("the engine is among its inputs")
+recorded = m["engine"]["simulation_sha256"]
+if recorded != sim:
+    print("manifest", recorded, "engine", sim)
+elif meta != sim:
+    print("result.h5 /meta", meta, "engine", sim)
+elif any(i["path"] == engine for i in m["inputs"]):
+    print("the engine is among its inputs")
 CHECK
 )
 [ -z "$why" ] && [ -n "$sim" ] && pass "a run records the simulation digest (manifest and /meta)" \

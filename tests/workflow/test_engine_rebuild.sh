@@ -34,7 +34,8 @@ cp "$WORK/engine/repose.orig" "$ENGINE"
 sim=$("$ENGINE" version | sed -n 's/.*(simulation \([0-9a-f]\{64\}\)).*/\1/p')
 other=$(printf '%s' "$sim" | tr '0-9a-f' '1-9a-f0')
 perl -pi -e "s/$sim/$other/" "$ENGINE"
-"$ENGINE" version | grep -q "(simulation $other)" || fail "simulation change" "could not rewrite the embedded hash"
+"$ENGINE" version | grep -q "(simulation $other)" \
+  || fail "simulation change" "could not rewrite the embedded hash"
 smoke --dry-run > "$WORK/rebuild-changed.log" 2>&1
 n=$(jobs_of simulate "$WORK/rebuild-changed.log")
 if [ "$n" -ge 18 ]; then

@@ -87,7 +87,8 @@ def check_inputs():
     effects = [c["effect"] for c in config["loop"]["candidates"]]
     if len(set(effects)) != len(effects):
         config_error(["loop", "candidates"], f"an effect is listed twice: {effects}")
-    if config["loop"]["base_refit"] == "surfaces" and config["loop"]["calibration_sensitivity"] != "surfaces":
+    loop = config["loop"]
+    if loop["base_refit"] == "surfaces" and loop["calibration_sensitivity"] != "surfaces":
         config_error(["loop", "base_refit"], "'surfaces' refits on the surfaces, so it needs "
                      "loop.calibration_sensitivity: surfaces")
     if config["loop"]["pairs"] > config["verify"]["replicates"]:
