@@ -8,6 +8,7 @@ PKGS=(
   snakemake python3-matplotlib python3-h5py python3-numpy python3-jsonschema python3-yaml
   chromium
   liggghts
+  procps  # pgrep: scripts/prove-loop.sh tells a stale Snakemake lock from a live run
 )
 missing=()
 for p in "${PKGS[@]}"; do
