@@ -7,6 +7,7 @@
 
 #include "repose/error.hpp"
 #include "repose/run_file.hpp"
+#include "support/scratch_path.hpp"
 
 using namespace repose;
 using nlohmann::json;
@@ -132,7 +133,7 @@ TEST_CASE("bad run files name the file and the field", "[engine][input]") {
 }
 
 TEST_CASE("malformed JSON and missing files name the file", "[engine][input]") {
-  const std::string path = "/tmp/repose_malformed_run.json";
+  const std::string path = scratch::path("malformed_run.json").string();
   {
     std::ofstream out(path);
     out << "{\"name\": \"x\", \"seed\": }";

@@ -4,11 +4,12 @@
 #include <fstream>
 
 #include "repose/atomic_file.hpp"
+#include "support/scratch_path.hpp"
 
 namespace fs = std::filesystem;
 
 TEST_CASE("write_text_atomically leaves only the final file", "[io]") {
-  auto dir = fs::temp_directory_path() / "repose_atomic_test";
+  auto dir = scratch::path("atomic_test");
   fs::remove_all(dir);
   auto target = dir / "sub" / "out.txt";
   repose::write_text_atomically(target, "hello");

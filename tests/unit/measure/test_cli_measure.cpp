@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "repose/measure/measurement.hpp"
+#include "support/scratch_path.hpp"
 #include "synthetic_heap.hpp"
 
 using namespace repose::measure;
@@ -21,7 +22,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path scratch_dir() {
-  auto dir = fs::temp_directory_path() / "repose_cli_measure_test";
+  auto dir = scratch::path("cli_measure_test");
   fs::create_directories(dir);
   return dir;
 }
