@@ -133,7 +133,7 @@ TEST_CASE("bad run files name the file and the field", "[engine][input]") {
 }
 
 TEST_CASE("malformed JSON and missing files name the file", "[engine][input]") {
-  const std::string path = scratch::path("malformed_run.json").string();
+  const std::string path = support::scratch_path("malformed_run.json").string();
   {
     std::ofstream out(path);
     out << "{\"name\": \"x\", \"seed\": }";

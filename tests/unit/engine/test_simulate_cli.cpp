@@ -39,7 +39,7 @@ fs::path write_run(const fs::path& dir, const json& j) {
 }
 
 int run_cli(const std::string& args, std::string* err = nullptr) {
-  const std::string log = scratch::path("cli_test.log").string();
+  const std::string log = support::scratch_path("cli_test.log").string();
   const int rc =
       std::system((std::string(REPOSE_BINARY) + " simulate " + args + " 2>" + log).c_str());
   if (err) {
@@ -54,7 +54,7 @@ int run_cli(const std::string& args, std::string* err = nullptr) {
 }  // namespace
 
 TEST_CASE("simulate writes a result file; the same seed gives the same heap", "[engine][cli]") {
-  const fs::path dir = scratch::path("sim_cli");
+  const fs::path dir = support::scratch_path("sim_cli");
   fs::remove_all(dir);
   const auto run = write_run(dir, small_run(0.4));
   REQUIRE(run_cli(run.string() + " --out " + (dir / "a").string()) == 0);
@@ -76,7 +76,7 @@ TEST_CASE("simulate writes a result file; the same seed gives the same heap", "[
 
 TEST_CASE("simulate: bad input exits 2 naming file and field, and writes nothing",
           "[engine][cli]") {
-  const fs::path dir = scratch::path("sim_bad");
+  const fs::path dir = support::scratch_path("sim_bad");
   fs::remove_all(dir);
   json j = small_run(0.4);
   j["materials"]["corn"]["shear_modulus"] = -1;
@@ -92,7 +92,7 @@ TEST_CASE("simulate: bad input exits 2 naming file and field, and writes nothing
 }
 
 TEST_CASE("an interrupted simulation leaves no result file", "[engine][cli]") {
-  const fs::path dir = scratch::path("sim_kill");
+  const fs::path dir = support::scratch_path("sim_kill");
   fs::remove_all(dir);
   json j = small_run(100.0);
   j["stop"]["rest_kinetic_energy"] = 0;  // no rest stop: the run lasts until it is interrupted
@@ -125,7 +125,7 @@ TEST_CASE("an interrupted simulation leaves no result file", "[engine][cli]") {
 
 TEST_CASE("the XDMF index points at snapshot datasets that exist with its dimensions",
           "[engine][cli]") {
-  const fs::path dir = scratch::path("sim_xdmf");
+  const fs::path dir = support::scratch_path("sim_xdmf");
   fs::remove_all(dir);
   json j = small_run(0.3);
   j["output"]["snapshot_interval"] = 0.1;

@@ -9,7 +9,7 @@
 namespace fs = std::filesystem;
 
 TEST_CASE("write_text_atomically leaves only the final file", "[io]") {
-  auto dir = scratch::path("atomic_test");
+  auto dir = support::scratch_path("atomic_test");
   fs::remove_all(dir);
   auto target = dir / "sub" / "out.txt";
   repose::write_text_atomically(target, "hello");

@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path scratch_dir() {
-  auto dir = scratch::path("cli_measure_test");
+  auto dir = support::scratch_path("cli_measure_test");
   fs::create_directories(dir);
   return dir;
 }

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/cli_workdir.hpp"
+#include "support/scratch_path.hpp"
 
 namespace scenario_test {
 
@@ -20,8 +21,7 @@ inline const fs::path kBox = kData / "containers" / "acrylic_box.json";
 inline const fs::path kCylinder = kData / "containers" / "aluminium_cylinder.json";
 
 inline fs::path scratch(const std::string& tag) {
-  const fs::path d =
-      fs::temp_directory_path() / ("repose_scenario_" + std::to_string(::getpid())) / tag;
+  const fs::path d = support::scratch_path("scenario") / tag;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

@@ -13,6 +13,7 @@
 #include "repose/error.hpp"
 #include "repose/variety/variety.hpp"
 #include "support/cli_workdir.hpp"
+#include "support/scratch_path.hpp"
 
 using namespace repose;
 using namespace repose::variety;
@@ -40,8 +41,7 @@ void save(const fs::path& p, const json& j) {
 
 // A copy of longdan5 in a temp dir, broken by `edit`.
 fs::path broken_copy(const std::string& tag, const std::function<void(const fs::path&)>& edit) {
-  const fs::path d =
-      fs::temp_directory_path() / ("repose_variety_" + std::to_string(::getpid())) / tag;
+  const fs::path d = support::scratch_path("variety") / tag;
   fs::remove_all(d);
   fs::create_directories(d);
   for (const char* f : {"variety.json", "shapes.json", "measured.csv"})
