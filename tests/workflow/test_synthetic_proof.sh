@@ -2,22 +2,34 @@
 # Rule synthetic_proof judges each synthetic case's loop summary against its sealed answer
 # (the loop test, test_loop.sh, runs it on real loop results; this checks its judgement on made-up
 # summaries in seconds): a named effect with the held-out error cut to 0.4 passes, one cut only to
-# 0.6 fails, and a case with no hidden effect fails when an effect was added; over the null cases,
-# one flagged of one is P = alpha = 0.05 under Binomial(1, alpha).
+# 0.6 fails, and a case with no hidden effect fails when an effect was added while one that adds
+# nothing passes; over the two null cases, one flagged is P = 1 - 0.95^2 under Binomial(2, 0.05),
+# and their gate chi-squares pooled, 13.35 on 6 dof plus 9.48 on 5, are 22.83 on 11 (p = 0.018676,
+# the value of GSL's gsl_cdf_chisq_Q).
 source "$(dirname "$0")/lib.sh"
 scratch_setup
 SYN=$T/results/synthetic
 mkdir -p "$SYN/answers"
-printf 'results: %s/results\n' "$T" > "$T/proof.yaml"
+cat > "$T/proof.yaml" <<EOF
+results: $T/results
+synthetic:
+  cases:
+    - {name: tiny_synthetic_a, effect: aspect_scale, theta: 0.3, static_friction: 0.3, rolling_friction: 0.05, replicates: 4}
+    - {name: tiny_synthetic_b, effect: size_std, theta: 0.25, static_friction: 0.3, rolling_friction: 0.05, replicates: 4}
+    - {name: tiny_synthetic_c, effect: none, static_friction: 0.3, rolling_friction: 0.05, replicates: 4}
+    - {name: tiny_synthetic_d, effect: none, static_friction: 0.3, rolling_friction: 0.05, replicates: 4}
+EOF
 /usr/bin/python3 - "$T/results" <<'PY'
 import json, os, sys
 root = sys.argv[1]
-cases = {  # case: (hidden effect, what the loop found: outcome, chosen, added, before, after)
-    "tiny_synthetic_a": ("aspect_scale", "effect chosen", "aspect_scale", True, 3.0, 1.2),
-    "tiny_synthetic_b": ("size_std", "effect chosen", "size_std", True, 2.0, 1.2),
-    "tiny_synthetic_c": ("none", "effect chosen", "cohesion", True, 3.0, 2.0),
+cases = {  # case: (hidden effect, what the loop found: outcome, chosen, added, before, after,
+    #           the gate's chi-square after refit and its dof)
+    "tiny_synthetic_a": ("aspect_scale", "effect chosen", "aspect_scale", True, 3.0, 1.2, 40.0, 6),
+    "tiny_synthetic_b": ("size_std", "effect chosen", "size_std", True, 2.0, 1.2, 30.0, 6),
+    "tiny_synthetic_c": ("none", "effect chosen", "cohesion", True, 3.0, 2.0, 13.35, 6),
+    "tiny_synthetic_d": ("none", "residual within noise", None, False, 1.0, 1.0, 9.48, 5),
 }
-for name, (effect, outcome, chosen, added, before, after) in cases.items():
+for name, (effect, outcome, chosen, added, before, after, chi2, dof) in cases.items():
     with open(f"{root}/synthetic/answers/{name}.json", "w") as f:
         json.dump({"case": name, "effect": effect, "theta": 0.3 if effect != "none" else 0.0,
                    "static_friction": 0.3, "rolling_friction": 0.05}, f)
@@ -27,6 +39,7 @@ for name, (effect, outcome, chosen, added, before, after) in cases.items():
                    "added": {"effect": chosen, "theta": 0.2} if added else None,
                    "held_out_rms_normalised_error": {"before": before, "after": after,
                                                      "ratio": after / before},
+                   "chi_square_after_refit": {"value": chi2, "dof": dof, "p": None},
                    "rounds": []}, f)
 PY
 out=$("$SNAKEMAKE" synthetic_proof --cores 1 --allowed-rules synthetic_proof \
@@ -38,17 +51,19 @@ verdicts=$(/usr/bin/python3 -c "
 import json, sys
 p = json.load(open(sys.argv[1]))
 print(' '.join(f\"{c['case']}={c['pass']}\" for c in p['cases']), 'all=' + str(p['pass']))" "$SYN/proof.json")
-if [ "$verdicts" = "tiny_synthetic_a=True tiny_synthetic_b=False tiny_synthetic_c=False all=False" ]; then
-  pass "synthetic_proof: ratio 0.4 passes, 0.6 fails, an effect added to null data fails"
+if [ "$verdicts" = "tiny_synthetic_a=True tiny_synthetic_b=False tiny_synthetic_c=False tiny_synthetic_d=True all=False" ]; then
+  pass "synthetic_proof: ratio 0.4 passes, 0.6 fails, an effect added to null data fails, none added passes"
 else
   fail "synthetic_proof" "verdicts $verdicts"
 fi
 rate=$(/usr/bin/python3 -c "
 import json, sys
 n = json.load(open(sys.argv[1]))['null_draws']
-print(n['cases'], n['flagged'], round(n['p_at_least_flagged'], 12), n['consistent_with_alpha'])" "$SYN/proof.json")
-if [ "$rate" = "1 ['tiny_synthetic_c'] 0.05 True" ]; then
-  pass "synthetic_proof: null draws counted (1 of 1 flagged, P = 0.05 at alpha 0.05)"
+g = n['pooled_gate_chi_square']
+print(n['cases'], n['flagged'], round(n['p_at_least_flagged'], 12), n['consistent_with_alpha'],
+      round(g['value'], 6), g['dof'], f\"{g['p']:.5g}\", g['cases'])" "$SYN/proof.json")
+if [ "$rate" = "2 ['tiny_synthetic_c'] 0.0975 True 22.83 11 0.018676 2" ]; then
+  pass "synthetic_proof: null draws counted (1 of 2 flagged, P = 0.0975) and pooled (22.83 on 11 dof, p = 0.018676)"
 else
   fail "synthetic_proof null draws" "$rate"
 fi

@@ -11,7 +11,11 @@ A null case can fail by chance: the loop's chi-square gate flags a residual with
 alpha when there is none. So over the cases with no hidden effect, proof.json also gives the
 count that were flagged and the binomial tail P(X >= count) for X ~ Binomial(cases, alpha): a
 small tail (below 0.05) is evidence that the gate flags null data more often than its level
-allows, which an unlucky draw does not explain (config/synthetic_null_smoke.yaml makes several)."""
+allows, which an unlucky draw does not explain (config/synthetic_null_smoke.yaml makes several).
+The count alone is coarse with a few draws, so the gate's chi-square values of the null cases
+(after refitting mu_s, mu_r) are pooled too: under "no effect" their sum is chi-square on the sum
+of their dof, and a small p says the gate statistic itself runs high on null data (the variances
+estimated from few replicates, or the refit's linearisation), even where each draw passes."""
 import html
 import json
 import math
@@ -64,12 +68,33 @@ def binomial_tail(k, n, q):
     return sum(math.comb(n, j) * q ** j * (1 - q) ** (n - j) for j in range(k, n + 1))
 
 
+def chi_square_upper_tail(x, k):
+    """P(X > x) for X ~ chi-square(k), k a positive integer: the closed forms in Poisson terms
+    (even k) and with erfc (odd k), so that no package beyond the standard library is needed."""
+    h = x / 2
+    if h <= 0:
+        return 1.0
+    if k % 2 == 0:
+        return sum(math.exp(i * math.log(h) - h - math.lgamma(i + 1)) for i in range(k // 2))
+    odd_terms = range(1, (k + 1) // 2)
+    return math.erfc(math.sqrt(h)) + sum(
+        math.exp((i - 0.5) * math.log(h) - h - math.lgamma(i + 0.5)) for i in odd_terms)
+
+
 nulls = [c for c in cases if c["hidden"]["effect"] == "none"]
 flagged = [c["case"] for c in nulls if c["outcome"] != "residual within noise" or c["added"]]
 tail = binomial_tail(len(flagged), len(nulls), alpha)
 null_draws = {"cases": len(nulls), "flagged": flagged, "alpha": alpha,
               "p_at_least_flagged": tail, "consistent_with_alpha": tail >= 0.05,
               "gate_p": [(c["chi_square_after_refit"] or {}).get("p") for c in nulls]}
+gates = [c["chi_square_after_refit"] for c in nulls
+         if c["chi_square_after_refit"] and c["chi_square_after_refit"].get("dof")]
+pooled = None
+if gates:
+    value, dof = sum(g["value"] for g in gates), sum(int(g["dof"]) for g in gates)
+    pooled = {"value": value, "dof": dof, "p": chi_square_upper_tail(value, dof),
+              "cases": len(gates)}
+null_draws["pooled_gate_chi_square"] = pooled
 proof = {"schema": "repose.synthetic_proof/1", "held_out_ratio_max": ratio_max,
          "cases": cases, "null_draws": null_draws,
          "pass": bool(cases) and all(c["pass"] for c in cases)}
@@ -102,10 +127,14 @@ rows = [[html.escape(c["case"]), html.escape(f"{c['hidden']['effect']} "
 verdict_of_rate = ("consistent with the level" if tail >= 0.05
                    else "<b class=bad>more often than the level allows</b>")
 gate_ps = ", ".join(fmt(q, 3) for q in null_draws["gate_p"])
+pooled_sentence = "" if not pooled else (
+    f" Pooled over {pooled['cases']} null cases: χ² = {fmt(pooled['value'], 4)} on "
+    f"{pooled['dof']} dof, p = {fmt(pooled['p'], 3)}"
+    + (" (the gate statistic runs high on null data)" if pooled["p"] < 0.05 else "") + ".")
 null_paragraph = "" if not nulls else f"""<p>Cases with no hidden effect: {len(flagged)} of
 {len(nulls)} flagged a residual ({html.escape(", ".join(flagged) or "none")}); at the gate's level
 α = {alpha:g}, P(at least {len(flagged)} of {len(nulls)}) = {fmt(tail, 3)}: {verdict_of_rate}.
-Gate p-values (χ² after refitting μs, μr): {gate_ps}.</p>
+Gate p-values (χ² after refitting μs, μr): {gate_ps}.{pooled_sentence}</p>
 """
 page = f"""<!doctype html><html><head><meta charset="utf-8"><title>repose: the loop on synthetic data</title>
 <style>body{{font-family:sans-serif;max-width:70em;margin:2em auto}}table{{border-collapse:collapse}}
@@ -121,5 +150,7 @@ the loop calibrated them as any variety, without the answer. The answer is read 
 with atomic_output(snakemake.output.page) as f:
     f.write(page)
 job.log(f"{sum(c['pass'] for c in cases)} of {len(cases)} cases pass; {len(flagged)} of "
-        f"{len(nulls)} null cases flagged, P(X >= {len(flagged)}) = {tail:.3g} at alpha {alpha:g}")
+        f"{len(nulls)} null cases flagged, P(X >= {len(flagged)}) = {tail:.3g} at alpha {alpha:g}"
+        + (f"; pooled gate chi2 {pooled['value']:.4g} on {pooled['dof']} dof, p = {pooled['p']:.3g}"
+           if pooled else ""))
 job.finish()
