@@ -6,6 +6,7 @@ materials: data/materials.json
 containers_dir: data/containers
 results: results
 engine: build/repose
+synthetic_proof: ""    # proof.json of rule synthetic_proof (scripts/prove-loop.sh) for the report to show; "": none
 
 design:
   static_friction: [0.1, 0.3, 0.5]

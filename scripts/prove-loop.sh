@@ -68,4 +68,4 @@ for case in $CASES; do
 done
 echo "== judging the cases against their answers"
 smk synthetic_proof
-echo "proof: $RESULTS/synthetic/proof.html"
+echo "proof: $RESULTS/synthetic/proof.html (the report shows it: bash scripts/reproduce.sh --with-proof)"

@@ -1,21 +1,26 @@
 #!/usr/bin/env bash
 # The full reproduction on a fresh Debian machine: installs the missing Debian packages, builds
 # the engine, runs the workflow with the paper's design (config/paper.yaml) and audits the result.
-#   bash scripts/reproduce.sh [--variety NAME] [--cores N] [--build-only] [-- SNAKEMAKE ARGS...]
-# The report lands in results/<variety>/report/index.html.
+#   bash scripts/reproduce.sh [--variety NAME] [--cores N] [--build-only] [--with-proof]
+#                             [-- SNAKEMAKE ARGS...]
+# The report lands in results/<variety>/report/index.html. --with-proof first runs the loop's
+# proof on synthetic data (scripts/prove-loop.sh, full scale: about 6 h more on 2 cores,
+# resumable) and the report then shows its verdicts.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 VARIETY=longdan5
 CORES=$(nproc)
 BUILD_ONLY=0
+WITH_PROOF=0
 EXTRA=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --variety) VARIETY=$2; shift 2 ;;
     --cores) CORES=$2; shift 2 ;;
     --build-only) BUILD_ONLY=1; shift ;;
+    --with-proof) WITH_PROOF=1; shift ;;
     --) shift; EXTRA=("$@"); break ;;
-    -h|--help) sed -n '2,6p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
     *) echo "reproduce.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -24,8 +29,13 @@ BUILD=${REPOSE_BUILD_DIR:-build}
 cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release > "$BUILD.configure.log" 2>&1 || { cat "$BUILD.configure.log"; exit 1; }
 cmake --build "$BUILD" -j"$CORES"
 [ "$BUILD_ONLY" -eq 1 ] && exit 0
+PROOF=()
+if [ "$WITH_PROOF" -eq 1 ]; then
+  bash scripts/prove-loop.sh --cores "$CORES"
+  PROOF=(synthetic_proof=results/synthetic/proof.json)
+fi
 # Debian's snakemake, so that its scripts run under /usr/bin/python3 with Debian's packages.
-/usr/bin/snakemake --cores "$CORES" --config variety="$VARIETY" engine="$BUILD/repose" \
+/usr/bin/snakemake --cores "$CORES" --config variety="$VARIETY" engine="$BUILD/repose" "${PROOF[@]}" \
   --rerun-incomplete --show-failed-logs "${EXTRA[@]}"
 "$BUILD/repose" audit "results/$VARIETY"
 echo "report: results/$VARIETY/report/index.html"

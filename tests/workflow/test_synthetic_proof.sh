@@ -6,6 +6,8 @@
 # nothing passes; over the two null cases, one flagged is P = 1 - 0.95^2 under Binomial(2, 0.05),
 # and their gate chi-squares pooled, 13.35 on 6 dof plus 9.48 on 5, are 22.83 on 11 (p = 0.018676,
 # the value of GSL's gsl_cdf_chisq_Q).
+# Then the smoke variety's report shows that proof when config synthetic_proof names it, and a
+# file that is not a proof is refused naming the field.
 source "$(dirname "$0")/lib.sh"
 scratch_setup
 SYN=$T/results/synthetic
@@ -69,4 +71,30 @@ else
 fi
 [ -s "$SYN/proof.html" ] && grep -q "FAIL" "$SYN/proof.html" && [ -s "$SYN/proof.png" ] \
   && pass "synthetic_proof: page and figure written" || fail "synthetic_proof page" "missing"
+# The smoke variety's report shows a proof that the config names (config synthetic_proof),
+# re-running the report alone: to the smoke config, which has no synthetic cases, the proof is a
+# plain input, never remade. Then the report is put back as the later tests expect it.
+[ -s "$R/report/index.html" ] || { fail "report with proof" "needs the smoke results"; finish; }
+HTML=$R/report/index.html
+smoke --config synthetic_proof="$SYN/proof.json" > "$T/report.log" 2>&1; rc=$?
+jobs=$(awk '$1 == "total" {print $2}' "$T/report.log" | head -1)
+reported=$(/usr/bin/python3 -c "
+import json, sys
+m = json.load(open(sys.argv[1] + '.manifest.json'))
+print(any(i['path'].endswith('/synthetic/proof.json') for i in m['inputs']))" "$HTML" 2>&1)
+if [ $rc -eq 0 ] && [ "$jobs" = 1 ] && grep -q "^rule report:" "$T/report.log" \
+   && grep -q "<strong>2 of 4 cases pass</strong>" "$HTML" && grep -q "pooled: 22.83 on 11" "$HTML" \
+   && grep -q 'alt="synthetic proof" src="data:image/png;base64,' "$HTML" && [ "$reported" = True ]; then
+  pass "report: shows the named proof (2 of 4 pass, pooled 22.83 on 11 dof, figure), one job, proof in its manifest"
+else
+  fail "report with proof" "rc=$rc, $jobs job(s), proof in manifest: $reported; $(grep -o '<h2 id="synthetic".\{0,300\}' "$HTML" | head -2)"
+fi
+printf '{"schema": "something else"}' > "$T/not_proof.json" && cp "$SYN/proof.png" "$T/proof.png"
+out=$(smoke --dry-run --config synthetic_proof="$T/not_proof.json" 2>&1); rc=$?
+[ $rc -ne 0 ] && grep -q "config error in the command line (--config): field 'synthetic_proof': .*is not a proof of rule synthetic_proof" <<<"$out" \
+  && pass "report: a file that is no proof is refused, naming --config and the field" \
+  || fail "report with a wrong proof" "rc=$rc: $(tail -3 <<<"$out")"
+smoke > "$T/restore.log" 2>&1 && grep -q "No synthetic proof is shown" "$HTML" \
+  && pass "report: without synthetic_proof the section says how to make one" \
+  || fail "report restored" "$(tail -5 "$T/restore.log")"
 finish

@@ -29,17 +29,26 @@ def config_files():
 
 
 def config_error(field, message):
-    """Stop at parse time, before any job, naming the file that set the field."""
+    """Stop at parse time, before any job, naming the file that set the field: the last one that
+    has it, unless it holds another value there (then --config overrode it)."""
     source = "the command line (--config)"
+    value = config
+    try:
+        for key in field:
+            value = value[key]
+    except (KeyError, IndexError, TypeError):
+        value = None
     for f in reversed(config_files()):
         try:
             node = yaml.safe_load(open(f)) or {}
             for key in field:
                 node = node[key]
-            source = f
-            break
         except (KeyError, IndexError, TypeError, OSError):
             continue
+        # Mappings merge over the files, so a file's part of one counts; so does the top level.
+        if node == value or isinstance(node, dict) or not field:
+            source = f
+        break
     path = ".".join(str(k) for k in field) or "<top level>"
     raise WorkflowError(f"config error in {source}: field '{path}': {message}")
 
@@ -99,6 +108,19 @@ def check_inputs():
                            ("fixed_rolling_friction", "rolling_friction")):
         if config["figures"][key] not in config["design"][level_key]:
             config_error(["figures", key], f"must be one of design.{level_key} {config['design'][level_key]}")
+    proof = config.get("synthetic_proof") or ""
+    if proof and not config.get("synthetic", {}).get("cases"):
+        for f in (proof, os.path.join(os.path.dirname(proof), "proof.png")):
+            if not os.path.exists(f):
+                config_error(["synthetic_proof"], f"no file {f}: rule synthetic_proof makes "
+                             "proof.json and proof.png (bash scripts/prove-loop.sh)")
+        try:
+            schema = load_json(proof, "synthetic proof").get("schema")
+        except AttributeError:
+            schema = None
+        if schema != "repose.synthetic_proof/1":
+            config_error(["synthetic_proof"], f"{proof} is not a proof of rule synthetic_proof "
+                         f"(schema {schema!r}, expected 'repose.synthetic_proof/1')")
     if not os.path.exists(config["engine"]):
         config_error(["engine"], f"{config['engine']} does not exist: build it first "
                                  "(cmake -S . -B build && cmake --build build)")
@@ -226,6 +248,15 @@ def all_after_points():
 def after_point(run_id):
     from loop_points import after_round
     return [p for p in after_design(after_round(run_id)) if p["run_id"] == run_id]
+
+
+def synthetic_proof_inputs():
+    """The report's inputs for its section on the synthetic proof: proof.json and the figure
+    beside it, when the config names one (made by scripts/prove-loop.sh)."""
+    path = config.get("synthetic_proof") or ""
+    if not path:
+        return {}
+    return {"proof": path, "proof_figure": os.path.join(os.path.dirname(path), "proof.png")}
 
 
 def synthetic_points(case=None):

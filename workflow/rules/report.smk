@@ -144,6 +144,7 @@ rule report:
         paper_roots=f"{PAPER}/root_groups.csv",
         paper_verification=f"{PAPER}/verification.csv",
         engine=ancient(ENGINE),
+        **synthetic_proof_inputs(),
     output:
         html=f"{R}/report/index.html",
         html_m=m(f"{R}/report/index.html"),

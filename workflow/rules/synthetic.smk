@@ -65,27 +65,40 @@ rule synthetic_answer:
 
 
 # The proof: every case's loop summary (calibrate each case first, as above) against its answer.
-# The only rule that reads the answers; nothing reads what it writes.
-rule synthetic_proof:
-    input:
-        answers=[f"{SYN_DIR}/answers/{c}.json" for c in SYNTHETIC_CASES],
-        summaries=[os.path.join(config["results"], c, "loop", "summary.json")
-                   for c in SYNTHETIC_CASES],
-    output:
-        proof=f"{SYN_DIR}/proof.json",
-        proof_m=m(f"{SYN_DIR}/proof.json"),
-        page=f"{SYN_DIR}/proof.html",
-        page_m=m(f"{SYN_DIR}/proof.html"),
-        figure=f"{SYN_DIR}/proof.png",
-        figure_m=m(f"{SYN_DIR}/proof.png"),
-    params:
-        ratio_max=lambda wc: config["synthetic"].get("proof", {}).get("held_out_ratio_max", 0.5),
-        alpha=config["loop"]["alpha"],
-    log:
-        f"{SYN_DIR}/logs/proof.log",
-    benchmark:
-        f"{SYN_DIR}/benchmarks/proof.tsv"
-    resources:
-        **res("synthetic"),
-    script:
-        "../scripts/write_synthetic_proof.py"
+# The only rule that reads the answers; nothing reads what it writes but the report, when the
+# config names it (synthetic_proof). Defined only with cases: without, a rule able to write
+# proof.json would judge no case, and a report that shows an existing proof would have Snakemake
+# remake it empty (its inputs changed); with none the proof is a plain file to Snakemake.
+if SYNTHETIC_CASES:
+
+    rule synthetic_proof:
+        input:
+            answers=[f"{SYN_DIR}/answers/{c}.json" for c in SYNTHETIC_CASES],
+            summaries=[os.path.join(config["results"], c, "loop", "summary.json")
+                       for c in SYNTHETIC_CASES],
+        output:
+            proof=f"{SYN_DIR}/proof.json",
+            proof_m=m(f"{SYN_DIR}/proof.json"),
+            page=f"{SYN_DIR}/proof.html",
+            page_m=m(f"{SYN_DIR}/proof.html"),
+            figure=f"{SYN_DIR}/proof.png",
+            figure_m=m(f"{SYN_DIR}/proof.png"),
+        params:
+            ratio_max=lambda wc: config["synthetic"].get("proof", {}).get("held_out_ratio_max", 0.5),
+            alpha=config["loop"]["alpha"],
+        log:
+            f"{SYN_DIR}/logs/proof.log",
+        benchmark:
+            f"{SYN_DIR}/benchmarks/proof.tsv"
+        resources:
+            **res("synthetic"),
+        script:
+            "../scripts/write_synthetic_proof.py"
+
+else:
+
+    rule synthetic_proof:
+        run:
+            raise WorkflowError("rule synthetic_proof judges the cases of config 'synthetic.cases', "
+                                "and the config has none: merge a synthetic config, e.g. "
+                                "--configfile config/synthetic_paper.yaml")

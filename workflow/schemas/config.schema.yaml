@@ -14,6 +14,7 @@ properties:
   containers_dir: {type: string, description: "holds <container>.json, each with a measure block"}
   results: {type: string, description: "results land in <results>/<variety>/"}
   engine: {type: string, description: "the repose binary; tracked by content hash"}
+  synthetic_proof: {type: string, description: "proof.json of rule synthetic_proof (made by scripts/prove-loop.sh) that the report shows with proof.png beside it; empty: none"}
   design:
     type: object
     additionalProperties: false

@@ -1,6 +1,7 @@
 """Rule report: results/<variety>/report/index.html, one self-contained page (images embedded,
 style inlined): the paper's Tables 2, 4, 5, Eqs. (6)-(7), root groups and verification beside
-this run's values; the figures; stage timings from the benchmark files; provenance."""
+this run's values; closing the loop, and its proof on synthetic data when the config names one;
+the figures; stage timings from the benchmark files; provenance."""
 import base64
 import csv
 import glob
@@ -19,6 +20,7 @@ sys.path.insert(0, snakemake.scriptdir)
 from html_tables import fmt, table  # noqa: E402
 from provenance import Job, atomic_output, engine_identity, utc_now  # noqa: E402
 from report_loop import loop_section  # noqa: E402
+from report_synthetic import synthetic_section  # noqa: E402
 
 job = Job(snakemake)
 i, p = snakemake.input, snakemake.params
@@ -210,6 +212,15 @@ with open(i.loop_root) as f:
     loop_root = json.load(f)
 loop = loop_section(discrepancy, read_csv(i.loop_table), loop_summary, loop_root)
 
+proof = proof_sha = None
+if "proof" in i.keys():
+    with open(i.proof) as f:
+        proof = json.load(f)
+    if os.path.exists(i.proof + ".manifest.json"):
+        with open(i.proof + ".manifest.json") as f:
+            proof_sha = json.load(f).get("sha256")
+synthetic = synthetic_section(proof, i.get("proof"), i.get("proof_figure"), proof_sha)
+
 with open(i.template) as f:
     tpl = string.Template(f.read())
 with open(i.style) as f:
@@ -217,7 +228,8 @@ with open(i.style) as f:
 page = tpl.substitute(variety=html.escape(p.variety), style=style, generated=utc_now(),
                       engine_version=eng["version"], engine_commit=eng["git_commit"], response=p.response,
                       replicates=replicates, table2=table2, table4=table4, equations=equations,
-                      anova=anova, roots=root_html, verification=verification, loop=loop, figures=figures,
+                      anova=anova, roots=root_html, verification=verification, loop=loop,
+                      synthetic=synthetic, figures=figures,
                       timings=timings, provenance=provenance)
 with atomic_output(snakemake.output.html) as f:
     f.write(page)

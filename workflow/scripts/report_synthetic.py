@@ -1,0 +1,79 @@
+"""The report's section on the loop proven on synthetic data: the verdicts of rule
+synthetic_proof (proof.json, made by scripts/prove-loop.sh) when the config names one
+(`synthetic_proof`), otherwise how to make them. The proof is read, never remade here: it judges
+other varieties (the synthetic cases) against their sealed answers, and takes hours."""
+import base64
+import html
+import os
+
+from html_tables import fmt, table
+
+HOW = ("<code>bash scripts/prove-loop.sh</code> makes one (the full scale: config/"
+       "synthetic_paper.yaml, some 520 runs, about 6 h of a 2-core machine); then "
+       "<code>bash scripts/reproduce.sh --with-proof</code>, or this workflow with "
+       "<code>--config synthetic_proof=results/synthetic/proof.json</code>, shows it here")
+
+
+def _case_row(c):
+    hid = c["hidden"]
+    theta = "" if hid.get("theta") is None or hid["effect"] == "none" else f" {fmt(hid['theta'], 3)}"
+    h = c["held_out_rms_normalised_error"]
+    ratio = f" (× {fmt(h['ratio'])})" if h.get("ratio") is not None else ""
+    checks = "<br>".join(("PASS " if x["pass"] else "<b class=bad>FAIL</b> ")
+                         + html.escape(f"{x['check']}: {x['found']}") for x in c["checks"])
+    return [html.escape(c["case"]), html.escape(hid["effect"]) + theta,
+            f"({fmt(hid['static_friction'], 3)}, {fmt(hid['rolling_friction'], 3)})",
+            html.escape(c["outcome"]), html.escape(c["chosen"] or "–"),
+            f"{c['added']['theta']:.4g}" if c["added"] else "–",
+            f"{fmt(h['before'])} → {fmt(h['after'])}{ratio}", checks]
+
+
+def _null_sentence(n):
+    if not n or not n["cases"]:
+        return ""
+    flagged = ", ".join(n["flagged"]) or "none"
+    out = (f"Cases with no hidden effect: {len(n['flagged'])} of {n['cases']} flagged a residual "
+           f"({html.escape(flagged)}); P(at least that many) = {fmt(n['p_at_least_flagged'], 3)} "
+           f"under Binomial({n['cases']}, α = {n['alpha']:g}), "
+           + ("consistent with the gate's level." if n["consistent_with_alpha"]
+              else "<b class=bad>more often than the gate's level allows</b>."))
+    g = n.get("pooled_gate_chi_square")
+    if g:
+        out += (f" Their gate χ² (after refitting μs, μr) pooled: {fmt(g['value'])} on {g['dof']} "
+                f"dof, p = {fmt(g['p'], 3)}"
+                + (" (<b class=bad>the gate statistic runs high on null data</b>)."
+                   if g["p"] < 0.05 else "."))
+    return f"<p>{out}</p>"
+
+
+def synthetic_section(proof, proof_path=None, figure_path=None, proof_sha256=None):
+    """HTML of the section; ``proof`` is proof.json's content, or None when none was given."""
+    if proof is None:
+        return f"<p class=note>No synthetic proof is shown in this report. {HOW}.</p>"
+    cases = proof["cases"]
+    passed = sum(c["pass"] for c in cases)
+    head = ("<p class=ok><strong>All {n} cases pass</strong>" if proof["pass"] else
+            "<p class=bad><strong>{k} of {n} cases pass</strong>").format(n=len(cases), k=passed)
+    out = [head + ": each case's measured data were made by the engine with a hidden effect "
+           "(or none) and measurement noise, and calibrated as any variety, without the answer; "
+           "rule synthetic_proof then judged its loop against the sealed answer (a hidden effect "
+           "must be named and the held-out error cut to at most "
+           f"{fmt(proof['held_out_ratio_max'])} of what it was; with none, nothing may be "
+           "added).</p>"]
+    out.append(table(["case", "hidden effect (θ)", "true (μs, μr)", "outcome", "chosen",
+                      "fitted θ", "held-out RMS error / sd", "checks"],
+                     [_case_row(c) for c in cases], left=5))
+    out.append(_null_sentence(proof.get("null_draws")))
+    if figure_path:
+        with open(figure_path, "rb") as f:
+            data = base64.b64encode(f.read()).decode()
+        out.append(f'<figure id="fig-synthetic-proof"><img alt="synthetic proof" '
+                   f'src="data:image/png;base64,{data}"><figcaption>held-out error before and '
+                   "after the loop, per synthetic case</figcaption></figure>")
+    if proof_path:
+        sha = f", sha256 {proof_sha256[:12]}…" if proof_sha256 else ""
+        out.append(f"<p class=note>From <code>{html.escape(proof_path)}</code>{sha}; its cases' "
+                   "results and their provenance: <code>repose audit "
+                   f"{html.escape(os.path.dirname(os.path.dirname(proof_path)) or '.')}"
+                   "/&lt;case&gt;</code>.</p>")
+    return "\n".join(out)
