@@ -72,6 +72,9 @@ n = json.load(open(sys.argv[1]))["null_draws"]
 print(f"  null draws: {len(n['flagged'])} of {n['cases']} flagged {n['flagged']}, gate p {n['gate_p']}, "
       f"P(X >= {len(n['flagged'])}) = {n['p_at_least_flagged']:.3g} at alpha {n['alpha']:g}: "
       + ("consistent with the level" if n["consistent_with_alpha"] else "MORE OFTEN THAN THE LEVEL"))
+g = n.get("pooled_gate_chi_square")
+if g:
+    print(f"  null draws' gate chi2 pooled: {g['value']:.4g} on {g['dof']} dof, p = {g['p']:.3g}")
 PY
 fi
 FAILED=$((FAILED + $(grep -c '^FAIL' "$WORK/loop-verdicts.log")))
