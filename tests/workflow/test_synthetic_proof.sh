@@ -77,17 +77,19 @@ fi
 [ -s "$R/report/index.html" ] || { fail "report with proof" "needs the smoke results"; finish; }
 HTML=$R/report/index.html
 smoke --config synthetic_proof="$SYN/proof.json" > "$T/report.log" 2>&1; rc=$?
-jobs=$(awk '$1 == "total" {print $2}' "$T/report.log" | head -1)
+# The jobs it ran besides the target rule "all", from Snakemake's job stats.
+jobs=$(awk '/^job  /{t=1; next} t && $1 == "total" {exit} t && $1 != "all" && $1 !~ /^-/ {print $1 "=" $2}' \
+  "$T/report.log" | tr '\n' ' ')
 reported=$(/usr/bin/python3 -c "
 import json, sys
 m = json.load(open(sys.argv[1] + '.manifest.json'))
 print(any(i['path'].endswith('/synthetic/proof.json') for i in m['inputs']))" "$HTML" 2>&1)
-if [ $rc -eq 0 ] && [ "$jobs" = 1 ] && grep -q "^rule report:" "$T/report.log" \
+if [ $rc -eq 0 ] && [ "$jobs" = "report=1 " ] \
    && grep -q "<strong>2 of 4 cases pass</strong>" "$HTML" && grep -q "pooled: 22.83 on 11" "$HTML" \
    && grep -q 'alt="synthetic proof" src="data:image/png;base64,' "$HTML" && [ "$reported" = True ]; then
   pass "report: shows the named proof (2 of 4 pass, pooled 22.83 on 11 dof, figure), one job, proof in its manifest"
 else
-  fail "report with proof" "rc=$rc, $jobs job(s), proof in manifest: $reported; $(grep -o '<h2 id="synthetic".\{0,300\}' "$HTML" | head -2)"
+  fail "report with proof" "rc=$rc, jobs: $jobs, proof in manifest: $reported; $(grep -o '<h2 id="synthetic".\{0,300\}' "$HTML" | head -2)"
 fi
 printf '{"schema": "something else"}' > "$T/not_proof.json" && cp "$SYN/proof.png" "$T/proof.png"
 out=$(smoke --dry-run --config synthetic_proof="$T/not_proof.json" 2>&1); rc=$?
