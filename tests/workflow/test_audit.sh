@@ -24,9 +24,11 @@ elif meta != sim:
     print("result.h5 /meta", meta, "engine", sim)
 elif any(i["path"] == engine for i in m["inputs"]):
     print("the engine is among its inputs")
+elif m.get("threads") != 1:  # config/paper.yaml's simulation.threads, which smoke.yaml keeps
+    print("threads recorded", m.get("threads"), "expected 1")
 CHECK
 )
-[ -z "$why" ] && [ -n "$sim" ] && pass "a run records the simulation digest (manifest and /meta)" \
+[ -z "$why" ] && [ -n "$sim" ] && pass "a run records the simulation digest (manifest and /meta) and its thread count" \
   || fail "run provenance" "${why:-no simulation digest from $ENGINE version}"
 
 cp "$R/runs.csv" "$WORK/runs.csv.orig"

@@ -12,4 +12,8 @@ job.log.run([snakemake.params.engine, "simulate", snakemake.input.run, "--out", 
              "--threads", str(snakemake.threads)])
 with open(snakemake.input.run) as f:
     seed = json.load(f).get("seed")
-job.finish(seed=seed, side_files=[os.path.join(out_dir, "snapshots.xdmf")])
+# The thread count sets the order in which forces are summed (docs/engine.md): a run is bit for
+# bit reproducible only at the same count, so its manifest records it. It is not a param: runs
+# made at another count are samples of the same model, and changing it re-runs nothing.
+job.finish(seed=seed, extra={"threads": snakemake.threads},
+           side_files=[os.path.join(out_dir, "snapshots.xdmf")])
