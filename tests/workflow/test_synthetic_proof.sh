@@ -85,7 +85,7 @@ import json, sys
 m = json.load(open(sys.argv[1] + '.manifest.json'))
 print(any(i['path'].endswith('/synthetic/proof.json') for i in m['inputs']))" "$HTML" 2>&1)
 if [ $rc -eq 0 ] && [ "$jobs" = "report=1 " ] \
-   && grep -q "<strong>2 of 4 cases pass</strong>" "$HTML" && grep -q "pooled: 22.83 on 11" "$HTML" \
+   && grep -q "<strong class=bad>2 of 4 cases pass</strong>" "$HTML" && grep -q "pooled: 22.83 on 11" "$HTML" \
    && grep -q 'alt="synthetic proof" src="data:image/png;base64,' "$HTML" && [ "$reported" = True ]; then
   pass "report: shows the named proof (2 of 4 pass, pooled 22.83 on 11 dof, figure), one job, proof in its manifest"
 else

@@ -19,8 +19,9 @@ def _case_row(c):
     theta = "" if hid.get("theta") is None or hid["effect"] == "none" else f" {fmt(hid['theta'], 3)}"
     h = c["held_out_rms_normalised_error"]
     ratio = f" (× {fmt(h['ratio'])})" if h.get("ratio") is not None else ""
-    checks = "<br>".join(("PASS " if x["pass"] else "<b class=bad>FAIL</b> ")
-                         + html.escape(f"{x['check']}: {x['found']}") for x in c["checks"])
+    checks = "<div class=l>" + "<br>".join(
+        ("PASS " if x["pass"] else "<b class=bad>FAIL</b> ")
+        + html.escape(f"{x['check']}: {x['found']}") for x in c["checks"]) + "</div>"
     return [html.escape(c["case"]), html.escape(hid["effect"]) + theta,
             f"({fmt(hid['static_friction'], 3)}, {fmt(hid['rolling_friction'], 3)})",
             html.escape(c["outcome"]), html.escape(c["chosen"] or "–"),
@@ -52,8 +53,8 @@ def synthetic_section(proof, proof_path=None, figure_path=None, proof_sha256=Non
         return f"<p class=note>No synthetic proof is shown in this report. {HOW}.</p>"
     cases = proof["cases"]
     passed = sum(c["pass"] for c in cases)
-    head = ("<p class=ok><strong>All {n} cases pass</strong>" if proof["pass"] else
-            "<p class=bad><strong>{k} of {n} cases pass</strong>").format(n=len(cases), k=passed)
+    head = ("<p><strong class=ok>All {n} cases pass</strong>" if proof["pass"] else
+            "<p><strong class=bad>{k} of {n} cases pass</strong>").format(n=len(cases), k=passed)
     out = [head + ": each case's measured data were made by the engine with a hidden effect "
            "(or none) and measurement noise, and calibrated as any variety, without the answer; "
            "rule synthetic_proof then judged its loop against the sealed answer (a hidden effect "
