@@ -50,4 +50,28 @@ out=$("$AUDIT" audit "$R" 2>&1); rc=$?
   && pass "audit names a missing roots.json and a leftover temporary file" || fail "audit missing" "$(head -5 <<<"$out")"
 mv "$WORK/roots.json.orig" "$R/roots.json"; rm -f "$R/.result.h5.tmp.999"
 "$AUDIT" audit "$R" > /dev/null 2>&1 && pass "audit clean again after restoring" || fail "audit restore" "still dirty"
+
+# A run whose job was killed left the engine's temporary beside it: the re-run removes it, logs
+# that, and makes the same bytes (one thread). The originals go back afterwards, mtimes and all,
+# so that the later tests find nothing to re-run.
+run_dir=$(dirname "$h5"); id=$(basename "$run_dir"); stage=$(basename "$(dirname "$run_dir")")
+mkdir -p "$WORK/killed" && cp -p "$h5" "$h5.manifest.json" "$WORK/killed/"
+rm "$h5" "$h5.manifest.json" && touch "$run_dir/.result.h5.tmp.999"
+if smoke "$h5" > "$WORK/killed.log" 2>&1; then
+  if [ -e "$run_dir/.result.h5.tmp.999" ]; then
+    fail "killed job's temporary" "still in $run_dir after the re-run"
+  elif ! grep -q "removed .result.h5.tmp.999" "$R/logs/simulate/$stage/$id.log"; then
+    fail "killed job's temporary" "removed, but not said in $R/logs/simulate/$stage/$id.log"
+  elif ! cmp -s "$h5" "$WORK/killed/result.h5"; then
+    fail "killed job's temporary" "removed, but the re-run made other bytes than the first run"
+  else
+    pass "a re-run removes a killed job's temporary, says so in its log, and makes the same result.h5"
+  fi
+else
+  fail "killed job's temporary" "re-run failed: $(grep -i error "$WORK/killed.log" | tail -3)"
+fi
+rm -f "$run_dir/.result.h5.tmp.999"
+cp -p "$WORK/killed/result.h5" "$WORK/killed/result.h5.manifest.json" "$run_dir/"
+"$AUDIT" audit "$R" > /dev/null 2>&1 && pass "audit clean with the first run's files back" \
+  || fail "audit after re-run" "$("$AUDIT" audit "$R" 2>&1 | head -5)"
 finish

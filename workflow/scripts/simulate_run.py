@@ -1,6 +1,7 @@
 """Rule simulate: `repose simulate`, its progress in the job's log; manifests for result.h5."""
 import json
 import os
+import re
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
@@ -8,6 +9,13 @@ from provenance import Job  # noqa: E402
 
 job = Job(snakemake)
 out_dir = os.path.dirname(snakemake.output.result)
+# A job killed mid-run (a session's end, Ctrl-C) leaves the engine's temporary .NAME.tmp.PID
+# (engine/src/io/atomic_file.cpp) beside its outputs, where repose audit names it UNTRACKED.
+# Snakemake gives this folder's outputs to this job alone, so any such file found now is stale.
+for name in sorted(os.listdir(out_dir)):
+    if re.fullmatch(r"\..+\.tmp\.[0-9]+", name):
+        os.remove(os.path.join(out_dir, name))
+        job.log(f"removed {name}, left by an earlier job that did not finish")
 job.log.run([snakemake.params.engine, "simulate", snakemake.input.run, "--out", out_dir,
              "--threads", str(snakemake.threads)])
 with open(snakemake.input.run) as f:
