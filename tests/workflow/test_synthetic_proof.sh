@@ -69,8 +69,13 @@ if [ "$rate" = "2 ['tiny_synthetic_c'] 0.0975 True 22.83 11 0.018676 2" ]; then
 else
   fail "synthetic_proof null draws" "$rate"
 fi
-[ -s "$SYN/proof.html" ] && grep -q "FAIL" "$SYN/proof.html" && [ -s "$SYN/proof.png" ] \
-  && pass "synthetic_proof: page and figure written" || fail "synthetic_proof page" "missing"
+# The page is the report's section: the same headline, pooled chi^2 and figure, plus the verdicts.
+[ -s "$SYN/proof.html" ] && [ -s "$SYN/proof.png" ] && grep -q "FAIL" "$SYN/proof.html" \
+  && grep -q "<strong class=bad>2 of 4 cases pass</strong>" "$SYN/proof.html" \
+  && grep -q "pooled: 22.83 on 11" "$SYN/proof.html" && grep -q "The loop's verdicts" "$SYN/proof.html" \
+  && grep -q 'src="data:image/png;base64,' "$SYN/proof.html" \
+  && pass "synthetic_proof: figure, and a page with the report's section and the verdicts" \
+  || fail "synthetic_proof page" "$(grep -o '<h1>.\{0,300\}' "$SYN/proof.html" | head -2)"
 # The smoke variety's report shows a proof that the config names (config synthetic_proof),
 # re-running the report alone: to the smoke config, which has no synthetic cases, the proof is a
 # plain input, never remade. Then the report is put back as the later tests expect it.

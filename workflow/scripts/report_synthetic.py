@@ -9,7 +9,7 @@ import os
 from html_tables import fmt, table
 
 HOW = ("<code>bash scripts/prove-loop.sh</code> makes one (the full scale: config/"
-       "synthetic_paper.yaml, some 520 runs, about 6 h of a 2-core machine); then "
+       "synthetic_paper.yaml, some 550 runs, some 10 h of a 2-core machine); then "
        "<code>bash scripts/reproduce.sh --with-proof</code>, or this workflow with "
        "<code>--config synthetic_proof=results/synthetic/proof.json</code>, shows it here")
 
@@ -38,9 +38,13 @@ def _null_sentence(n):
            f"under Binomial({n['cases']}, α = {n['alpha']:g}), "
            + ("consistent with the gate's level." if n["consistent_with_alpha"]
               else "<b class=bad>more often than the gate's level allows</b>."))
+    gate_p = [q for q in n.get("gate_p", []) if q is not None]
+    if gate_p:
+        out += (" Their gate p-values (χ² after refitting μs, μr): "
+                + ", ".join(fmt(q, 3) for q in gate_p) + ".")
     g = n.get("pooled_gate_chi_square")
     if g:
-        out += (f" Their gate χ² (after refitting μs, μr) pooled: {fmt(g['value'])} on {g['dof']} "
+        out += (f" Their gate χ² pooled: {fmt(g['value'])} on {g['dof']} "
                 f"dof, p = {fmt(g['p'], 3)}"
                 + (" (<b class=bad>the gate statistic runs high on null data</b>)."
                    if g["p"] < 0.05 else "."))

@@ -19,13 +19,12 @@ estimated from few replicates, or the refit's linearisation), even where each dr
 import html
 import json
 import math
-import os
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
 from figure_style import plt, save  # noqa: E402
-from html_tables import fmt, table  # noqa: E402
 from provenance import Job, atomic_output, write_json  # noqa: E402
+from report_synthetic import synthetic_section  # noqa: E402
 
 job = Job(snakemake)
 ratio_max = float(snakemake.params.ratio_max)
@@ -116,35 +115,17 @@ ax.set_ylabel("held-out RMS error / measured sd")
 ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.0, 1.0))
 save(fig, snakemake.output.figure)
 
-rows = [[html.escape(c["case"]), html.escape(f"{c['hidden']['effect']} "
-                                             f"{c['hidden']['theta'] if c['hidden']['theta'] is not None else ''}"),
-         html.escape(c["outcome"]), html.escape(c["chosen"] or "–"),
-         fmt(c["added"]["theta"], 4) if c["added"] else "–",
-         f"{fmt(c['held_out_rms_normalised_error']['before'])} → "
-         f"{fmt(c['held_out_rms_normalised_error']['after'])}",
-         "<br>".join(("PASS " if x["pass"] else "<b class=bad>FAIL</b> ") + html.escape(
-             f"{x['check']}: {x['found']}") for x in c["checks"])] for c in cases]
-verdict_of_rate = ("consistent with the level" if tail >= 0.05
-                   else "<b class=bad>more often than the level allows</b>")
-gate_ps = ", ".join(fmt(q, 3) for q in null_draws["gate_p"])
-pooled_sentence = "" if not pooled else (
-    f" Pooled over {pooled['cases']} null cases: χ² = {fmt(pooled['value'], 4)} on "
-    f"{pooled['dof']} dof, p = {fmt(pooled['p'], 3)}"
-    + (" (the gate statistic runs high on null data)" if pooled["p"] < 0.05 else "") + ".")
-null_paragraph = "" if not nulls else f"""<p>Cases with no hidden effect: {len(flagged)} of
-{len(nulls)} flagged a residual ({html.escape(", ".join(flagged) or "none")}); at the gate's level
-α = {alpha:g}, P(at least {len(flagged)} of {len(nulls)}) = {fmt(tail, 3)}: {verdict_of_rate}.
-Gate p-values (χ² after refitting μs, μr): {gate_ps}.{pooled_sentence}</p>
-"""
+# The page is the report's section (report_synthetic.py), so the two never tell it differently;
+# it adds the loop's own verdict of each case.
+verdicts = "".join(f"<li><b>{html.escape(c['case'])}</b>: {html.escape(c['verdict'])}</li>"
+                   for c in cases)
 page = f"""<!doctype html><html><head><meta charset="utf-8"><title>repose: the loop on synthetic data</title>
-<style>body{{font-family:sans-serif;max-width:70em;margin:2em auto}}table{{border-collapse:collapse}}
-td,th{{border:1px solid #ccc;padding:.3em .6em;text-align:right}}.l{{text-align:left}}.bad{{color:#b00}}</style></head><body>
-<h1>Closing the loop on synthetic data: {'all cases pass' if proof['pass'] else 'not every case passes'}</h1>
-<p>Each case's measured data were made by the engine with a hidden effect (or none) and noise;
-the loop calibrated them as any variety, without the answer. The answer is read here only.</p>
-{table(["case", "hidden (θ)", "outcome", "chosen", "fitted θ", "held-out RMS error / sd", "checks"], rows, left=4)}
-<p><img src="{os.path.basename(snakemake.output.figure)}" alt="held-out error before and after, per case"></p>
-{null_paragraph}<p>Verdicts:</p><ul>{''.join(f"<li><b>{html.escape(c['case'])}</b>: {html.escape(c['verdict'])}</li>" for c in cases)}</ul>
+<style>body{{font-family:sans-serif;max-width:80em;margin:2em auto}}table{{border-collapse:collapse}}
+td,th{{border:1px solid #ccc;padding:.3em .6em;text-align:right}}.l{{text-align:left}}.bad{{color:#b00}}
+.ok{{color:#070}}.note{{color:#555}}img{{max-width:100%}}</style></head><body>
+<h1>Closing the loop on synthetic data</h1>
+{synthetic_section(proof, figure_path=snakemake.output.figure)}
+<p>The loop's verdicts:</p><ul>{verdicts}</ul>
 </body></html>
 """
 with atomic_output(snakemake.output.page) as f:
