@@ -8,10 +8,11 @@
 #   /usr/bin/snakemake synthetic_proof --cores 2 --configfile config/synthetic_paper.yaml
 # Cost: 10 runs per case to make the data, then a full calibration (about 100 runs of 60-130 s of
 # one core) and the loop (7 candidates x 2 containers x 3 pairs, then 10 runs a recalibration
-# round, at most 2) per case: some 520 runs for the three, about 6 h of the 2-core development
-# machine at the README's measured 72 min per 100 full-scale runs. Case a has run (182 runs;
-# the loop named aspect_scale, fitted theta 0.300 +/- 0.017, held-out error ratio 0.073:
-# docs/discrepancy.md); b and c are to come.
+# round, at most 2) per case. First estimated at some 520 runs and 6 h of the 2-core development
+# machine; case a took 182 runs and 6.9 h of engine time (114 min per 100 runs with CI beside
+# it), so some 550 runs and 10 h for the three. Case a has run (the loop named aspect_scale,
+# fitted theta 0.300 +/- 0.017, held-out error ratio 0.073: docs/discrepancy.md); b and c are
+# to come.
 synthetic:
   cases:
     - {name: longdan5_synthetic_a, effect: aspect_scale, theta: 0.3, static_friction: 0.3, rolling_friction: 0.05, replicates: 5}

@@ -4,7 +4,7 @@
 #   bash scripts/reproduce.sh [--variety NAME] [--cores N] [--build-only] [--with-proof]
 #                             [-- SNAKEMAKE ARGS...]
 # The report lands in results/<variety>/report/index.html. --with-proof first runs the loop's
-# proof on synthetic data (scripts/prove-loop.sh, full scale: about 6 h more on 2 cores,
+# proof on synthetic data (scripts/prove-loop.sh, full scale: some 10 h more on 2 cores,
 # resumable) and the report then shows its verdicts.
 set -euo pipefail
 cd "$(dirname "$0")/.."
