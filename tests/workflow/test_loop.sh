@@ -2,8 +2,11 @@
 # Closing the loop, proven at smoke scale on synthetic data (DESIGN.md §7): measured data made by
 # the engine with a hidden effect (config/synthetic_smoke.yaml) are calibrated like any variety;
 # the loop must name the hidden effect and cut the held-out error by at least half, and on data
-# made with no hidden effect find no significant residual and add nothing. The answers are read
-# here, by the test, never by the workflow.
+# made with no hidden effect find no significant residual and add nothing. That last is judged
+# over the null draws as a whole (rule synthetic_proof's null arm): a gate of level alpha flags a
+# fraction alpha of null draws, so the count flagged must be consistent with alpha and their gate
+# chi^2 pooled must not run high; a flagged draw is listed, not failed on its own. The answers are
+# read by rule synthetic_proof and this test, never by the calibration.
 #   test_loop.sh [CASES_CONFIG]   e.g. config/synthetic_null_smoke.yaml: other cases, merged over
 #                                 config/synthetic_smoke.yaml (its own results folder)
 source "$(dirname "$0")/lib.sh"
@@ -64,17 +67,20 @@ if ! loop_smk synthetic_proof > "$WORK/loop-proof.log" 2>&1; then
 else
   /usr/bin/python3 - "$SYN/proof.json" <<'PY' | tee -a "$WORK/loop-verdicts.log"
 import json, sys
-for c in json.load(open(sys.argv[1]))["cases"]:
+proof = json.load(open(sys.argv[1]))
+for c in proof["cases"]:
+    null = c["hidden"]["effect"] == "none"  # one draw of the null arm, judged below as a whole
     for x in c["checks"]:
-        print(("PASS " if x["pass"] else "FAIL ") + f"{c['case']}: {x['check']}"
-              + ("" if x["pass"] else f": {x['found']}"))
-n = json.load(open(sys.argv[1]))["null_draws"]
-print(f"  null draws: {len(n['flagged'])} of {n['cases']} flagged {n['flagged']}, gate p {n['gate_p']}, "
-      f"P(X >= {len(n['flagged'])}) = {n['p_at_least_flagged']:.3g} at alpha {n['alpha']:g}: "
-      + ("consistent with the level" if n["consistent_with_alpha"] else "MORE OFTEN THAN THE LEVEL"))
+        print(("PASS " if x["pass"] else "  flagged " if null else "FAIL ")
+              + f"{c['case']}: {x['check']}" + ("" if x["pass"] else f": {x['found']}"))
+n = proof["null_draws"]
 g = n.get("pooled_gate_chi_square")
-if g:
-    print(f"  null draws' gate chi2 pooled: {g['value']:.4g} on {g['dof']} dof, p = {g['p']:.3g}")
+print(("PASS" if n["pass"] else "FAIL") + f" null arm: {len(n['flagged'])} of {n['cases']} draws "
+      f"flagged {n['flagged']}, P(X >= {len(n['flagged'])}) = {n['p_at_least_flagged']:.3g} at "
+      f"alpha {n['alpha']:g} ("
+      + ("consistent with the level" if n["consistent_with_alpha"] else "MORE OFTEN THAN THE LEVEL")
+      + ")" + (f"; gate chi2 pooled {g['value']:.4g} on {g['dof']} dof, p = {g['p']:.3g}" if g else "")
+      + f"; gate p {n['gate_p']}")
 PY
 fi
 FAILED=$((FAILED + $(grep -c '^FAIL' "$WORK/loop-verdicts.log")))

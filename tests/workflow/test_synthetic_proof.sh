@@ -2,10 +2,12 @@
 # Rule synthetic_proof judges each synthetic case's loop summary against its sealed answer
 # (the loop test, test_loop.sh, runs it on real loop results; this checks its judgement on made-up
 # summaries in seconds): a named effect with the held-out error cut to 0.4 passes, one cut only to
-# 0.6 fails, and a case with no hidden effect fails when an effect was added while one that adds
-# nothing passes; over the two null cases, one flagged is P = 1 - 0.95^2 under Binomial(2, 0.05),
-# and their gate chi-squares pooled, 13.35 on 6 dof plus 9.48 on 5, are 22.83 on 11 (p = 0.018676,
-# the value of GSL's gsl_cdf_chisq_Q).
+# 0.6 fails, and a case with no hidden effect is flagged when an effect was added while one that
+# adds nothing passes; over the two null cases, one flagged is P = 1 - 0.95^2 under
+# Binomial(2, 0.05), and their gate chi-squares pooled, 13.35 on 6 dof plus 9.48 on 5, are 22.83
+# on 11 (p = 0.018676, the value of GSL's gsl_cdf_chisq_Q), so the null arm fails. Made up again
+# with b cut to 0.4 and the gates at 10.0 and 4.0 (pooled 14.0 on 11, p = 0.232993), the proof
+# passes with c still flagged: the null arm is judged as a whole.
 # Then the smoke variety's report shows that proof when config synthetic_proof names it, and a
 # file that is not a proof is refused naming the field.
 source "$(dirname "$0")/lib.sh"
@@ -21,9 +23,10 @@ synthetic:
     - {name: tiny_synthetic_c, effect: none, static_friction: 0.3, rolling_friction: 0.05, replicates: 4}
     - {name: tiny_synthetic_d, effect: none, static_friction: 0.3, rolling_friction: 0.05, replicates: 4}
 EOF
-/usr/bin/python3 - "$T/results" <<'PY'
+write_summaries() {  # results root, scenario (first or second)
+/usr/bin/python3 - "$@" <<'PY'
 import json, os, sys
-root = sys.argv[1]
+root, scenario = sys.argv[1:]
 cases = {  # case: (hidden effect, what the loop found: outcome, chosen, added, before, after,
     #           the gate's chi-square after refit and its dof)
     "tiny_synthetic_a": ("aspect_scale", "effect chosen", "aspect_scale", True, 3.0, 1.2, 40.0, 6),
@@ -31,6 +34,10 @@ cases = {  # case: (hidden effect, what the loop found: outcome, chosen, added, 
     "tiny_synthetic_c": ("none", "effect chosen", "cohesion", True, 3.0, 2.0, 13.35, 6),
     "tiny_synthetic_d": ("none", "residual within noise", None, False, 1.0, 1.0, 9.48, 5),
 }
+if scenario == "second":
+    cases["tiny_synthetic_b"] = ("size_std", "effect chosen", "size_std", True, 2.0, 0.8, 30.0, 6)
+    cases["tiny_synthetic_c"] = cases["tiny_synthetic_c"][:6] + (10.0, 6)
+    cases["tiny_synthetic_d"] = cases["tiny_synthetic_d"][:6] + (4.0, 5)
 for name, (effect, outcome, chosen, added, before, after, chi2, dof) in cases.items():
     with open(f"{root}/synthetic/answers/{name}.json", "w") as f:
         json.dump({"case": name, "effect": effect, "theta": 0.3 if effect != "none" else 0.0,
@@ -44,8 +51,13 @@ for name, (effect, outcome, chosen, added, before, after, chi2, dof) in cases.it
                    "chi_square_after_refit": {"value": chi2, "dof": dof, "p": None},
                    "rounds": []}, f)
 PY
-out=$("$SNAKEMAKE" synthetic_proof --cores 1 --allowed-rules synthetic_proof \
-  --configfile config/smoke.yaml config/synthetic_smoke.yaml "$WORK/test.yaml" "$T/proof.yaml" 2>&1); rc=$?
+}
+prove() {
+  "$SNAKEMAKE" synthetic_proof --cores 1 --allowed-rules synthetic_proof \
+    --configfile config/smoke.yaml config/synthetic_smoke.yaml "$WORK/test.yaml" "$T/proof.yaml" 2>&1
+}
+write_summaries "$T/results" first
+out=$(prove); rc=$?
 if [ $rc -ne 0 ] || [ ! -s "$SYN/proof.json" ]; then
   fail "synthetic_proof ran" "rc=$rc: $(tail -5 <<<"$out")"; finish
 fi
@@ -63,15 +75,16 @@ import json, sys
 n = json.load(open(sys.argv[1]))['null_draws']
 g = n['pooled_gate_chi_square']
 print(n['cases'], n['flagged'], round(n['p_at_least_flagged'], 12), n['consistent_with_alpha'],
-      round(g['value'], 6), g['dof'], f\"{g['p']:.5g}\", g['cases'])" "$SYN/proof.json")
-if [ "$rate" = "2 ['tiny_synthetic_c'] 0.0975 True 22.83 11 0.018676 2" ]; then
-  pass "synthetic_proof: null draws counted (1 of 2 flagged, P = 0.0975) and pooled (22.83 on 11 dof, p = 0.018676)"
+      round(g['value'], 6), g['dof'], f\"{g['p']:.5g}\", g['cases'], n['pass'])" "$SYN/proof.json")
+if [ "$rate" = "2 ['tiny_synthetic_c'] 0.0975 True 22.83 11 0.018676 2 False" ]; then
+  pass "synthetic_proof: null draws counted (1 of 2 flagged, P = 0.0975) and pooled (22.83 on 11 dof, p = 0.018676): the null arm fails"
 else
   fail "synthetic_proof null draws" "$rate"
 fi
+FAILS="The proof fails: 1 of 2 hidden effects named and repaired; the null arm (2 draws) fails"
 # The page is the report's section: the same headline, pooled chi^2 and figure, plus the verdicts.
 [ -s "$SYN/proof.html" ] && [ -s "$SYN/proof.png" ] && grep -q "FAIL" "$SYN/proof.html" \
-  && grep -q "<strong class=bad>2 of 4 cases pass</strong>" "$SYN/proof.html" \
+  && grep -q "<strong class=bad>$FAILS</strong>" "$SYN/proof.html" \
   && grep -q "pooled: 22.83 on 11" "$SYN/proof.html" && grep -q "The loop's verdicts" "$SYN/proof.html" \
   && grep -q 'src="data:image/png;base64,' "$SYN/proof.html" \
   && pass "synthetic_proof: figure, and a page with the report's section and the verdicts" \
@@ -90,9 +103,9 @@ import json, sys
 m = json.load(open(sys.argv[1] + '.manifest.json'))
 print(any(i['path'].endswith('/synthetic/proof.json') for i in m['inputs']))" "$HTML" 2>&1)
 if [ $rc -eq 0 ] && [ "$jobs" = "report=1 " ] \
-   && grep -q "<strong class=bad>2 of 4 cases pass</strong>" "$HTML" && grep -q "pooled: 22.83 on 11" "$HTML" \
+   && grep -q "<strong class=bad>$FAILS</strong>" "$HTML" && grep -q "pooled: 22.83 on 11" "$HTML" \
    && grep -q 'alt="synthetic proof" src="data:image/png;base64,' "$HTML" && [ "$reported" = True ]; then
-  pass "report: shows the named proof (2 of 4 pass, pooled 22.83 on 11 dof, figure), one job, proof in its manifest"
+  pass "report: shows the named proof (1 of 2 effects, null arm fails, pooled 22.83 on 11 dof, figure), one job, proof in its manifest"
 else
   fail "report with proof" "rc=$rc, jobs: $jobs, proof in manifest: $reported; $(grep -o '<h2 id="synthetic".\{0,300\}' "$HTML" | head -2)"
 fi
@@ -104,4 +117,21 @@ out=$(smoke --dry-run --config synthetic_proof="$T/not_proof.json" 2>&1); rc=$?
 smoke > "$T/restore.log" 2>&1 && grep -q "No synthetic proof is shown" "$HTML" \
   && pass "report: without synthetic_proof the section says how to make one" \
   || fail "report restored" "$(tail -5 "$T/restore.log")"
+# The second made-up set: every effect case passes and the null arm too, though c is flagged.
+write_summaries "$T/results" second
+out=$(prove); rc=$?
+second=$(/usr/bin/python3 -c "
+import json, sys
+p = json.load(open(sys.argv[1]))
+n, g = p['null_draws'], p['null_draws']['pooled_gate_chi_square']
+print(' '.join(f\"{c['case']}={c['pass']}\" for c in p['cases']), n['flagged'], round(g['value'], 6),
+      g['dof'], f\"{g['p']:.6g}\", 'effects=' + str(p['effect_cases_pass']), 'null=' + str(n['pass']),
+      'all=' + str(p['pass']))" "$SYN/proof.json" 2>&1)
+if [ $rc -eq 0 ] && [ "$second" = "tiny_synthetic_a=True tiny_synthetic_b=True tiny_synthetic_c=False tiny_synthetic_d=True ['tiny_synthetic_c'] 14.0 11 0.232993 effects=True null=True all=True" ] \
+   && grep -q "<strong class=ok>The proof passes: 2 of 2 hidden effects named and repaired; the null arm (2 draws) passes</strong>" "$SYN/proof.html" \
+   && grep -q "FLAGGED</b> no significant residual" "$SYN/proof.html"; then
+  pass "synthetic_proof: with 1 of 2 null draws flagged and the pooled gate at p = 0.23, the proof passes (c listed as flagged)"
+else
+  fail "synthetic_proof, second set" "rc=$rc: $second"
+fi
 finish

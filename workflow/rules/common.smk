@@ -118,9 +118,9 @@ def check_inputs():
             schema = load_json(proof, "synthetic proof").get("schema")
         except AttributeError:
             schema = None
-        if schema != "repose.synthetic_proof/1":
+        if schema != "repose.synthetic_proof/2":
             config_error(["synthetic_proof"], f"{proof} is not a proof of rule synthetic_proof "
-                         f"(schema {schema!r}, expected 'repose.synthetic_proof/1')")
+                         f"(schema {schema!r}, expected 'repose.synthetic_proof/2')")
     if not os.path.exists(config["engine"]):
         config_error(["engine"], f"{config['engine']} does not exist: build it first "
                                  "(cmake -S . -B build && cmake --build build)")

@@ -19,8 +19,10 @@ def _case_row(c):
     theta = "" if hid.get("theta") is None or hid["effect"] == "none" else f" {fmt(hid['theta'], 3)}"
     h = c["held_out_rms_normalised_error"]
     ratio = f" (× {fmt(h['ratio'])})" if h.get("ratio") is not None else ""
+    # A null case's own check is one draw of the null arm, which is judged as a whole.
+    miss = "<b class=bad>FLAGGED</b> " if hid["effect"] == "none" else "<b class=bad>FAIL</b> "
     checks = "<div class=l>" + "<br>".join(
-        ("PASS " if x["pass"] else "<b class=bad>FAIL</b> ")
+        ("PASS " if x["pass"] else miss)
         + html.escape(f"{x['check']}: {x['found']}") for x in c["checks"]) + "</div>"
     return [html.escape(c["case"]), html.escape(hid["effect"]) + theta,
             f"({fmt(hid['static_friction'], 3)}, {fmt(hid['rolling_friction'], 3)})",
@@ -56,15 +58,22 @@ def synthetic_section(proof, proof_path=None, figure_path=None, proof_sha256=Non
     if proof is None:
         return f"<p class=note>No synthetic proof is shown in this report. {HOW}.</p>"
     cases = proof["cases"]
-    passed = sum(c["pass"] for c in cases)
-    head = ("<p><strong class=ok>All {n} cases pass</strong>" if proof["pass"] else
-            "<p><strong class=bad>{k} of {n} cases pass</strong>").format(n=len(cases), k=passed)
-    out = [head + ": each case's measured data were made by the engine with a hidden effect "
+    effects = [c for c in cases if c["hidden"]["effect"] != "none"]
+    nulls = proof.get("null_draws") or {}
+    passed = sum(c["pass"] for c in effects)
+    null_verdict = ("no null draw" if not nulls.get("cases") else
+                    f"the null arm ({nulls['cases']} draws) "
+                    + ("passes" if nulls.get("pass") else "fails"))
+    head = (f"<p><strong class={'ok' if proof['pass'] else 'bad'}>The proof "
+            f"{'passes' if proof['pass'] else 'fails'}: {passed} of {len(effects)} hidden effects "
+            f"named and repaired; {null_verdict}</strong>")
+    out = [head + ". Each case's measured data were made by the engine with a hidden effect "
            "(or none) and measurement noise, and calibrated as any variety, without the answer; "
            "rule synthetic_proof then judged its loop against the sealed answer (a hidden effect "
            "must be named and the held-out error cut to at most "
-           f"{fmt(proof['held_out_ratio_max'])} of what it was; with none, nothing may be "
-           "added).</p>"]
+           f"{fmt(proof['held_out_ratio_max'])} of what it was). The null draws are judged as a "
+           "whole: a gate of level α flags a fraction α of them by chance, so the count flagged "
+           "must be consistent with α, and their gate χ² pooled must not run high.</p>"]
     out.append(table(["case", "hidden effect (θ)", "true (μs, μr)", "outcome", "chosen",
                       "fitted θ", "held-out RMS error / sd", "checks"],
                      [_case_row(c) for c in cases], left=5))

@@ -7,15 +7,18 @@ synthetic.proof.held_out_ratio_max of what it was; a case with none passes when 
 the residual within noise and adds nothing (DESIGN.md §7). tests/workflow/test_loop.sh reads
 proof.json; proof.html shows the table and the figure.
 
-A null case can fail by chance: the loop's chi-square gate flags a residual with probability
-alpha when there is none. So over the cases with no hidden effect, proof.json also gives the
-count that were flagged and the binomial tail P(X >= count) for X ~ Binomial(cases, alpha): a
-small tail (below 0.05) is evidence that the gate flags null data more often than its level
-allows, which an unlucky draw does not explain (config/synthetic_null_smoke.yaml makes several).
-The count alone is coarse with a few draws, so the gate's chi-square values of the null cases
-(after refitting mu_s, mu_r) are pooled too: under "no effect" their sum is chi-square on the sum
-of their dof, and a small p says the gate statistic itself runs high on null data (the variances
-estimated from few replicates, or the refit's linearisation), even where each draw passes."""
+The proof passes when every case with a hidden effect passes and the null arm does, judged as a
+whole (null_draws.pass). A null case can fail by chance: the loop's chi-square gate flags a
+residual with probability alpha when there is none. So over the cases with no hidden effect,
+proof.json gives the count that were flagged and the binomial tail P(X >= count) for
+X ~ Binomial(cases, alpha): a small tail (below 0.05) is evidence that the gate flags null data
+more often than its level allows, which an unlucky draw does not explain (config/
+synthetic_null_smoke.yaml makes several). The count alone is coarse with a few draws, so the
+gate's chi-square values of the null cases (after refitting mu_s, mu_r) are pooled too: under
+"no effect" their sum is chi-square on the sum of their dof, and a small p (below 0.05) says the
+gate statistic itself runs high on null data (the variances estimated from few replicates, or
+the refit's linearisation), even where each draw passes. The null arm passes when neither says
+so; with a single null draw that is just its own gate."""
 import html
 import json
 import math
@@ -94,9 +97,18 @@ if gates:
     pooled = {"value": value, "dof": dof, "p": chi_square_upper_tail(value, dof),
               "cases": len(gates)}
 null_draws["pooled_gate_chi_square"] = pooled
-proof = {"schema": "repose.synthetic_proof/1", "held_out_ratio_max": ratio_max,
+# The null arm is judged as a whole: a gate of level alpha flags a fraction alpha of null draws,
+# so "finds no residual" is a statement about the rate, not about every draw (docs/discrepancy.md).
+# It passes when the count flagged is consistent with alpha and the pooled gate chi-square is
+# too; with one null draw that is that draw's own gate. No null draw: specificity not shown.
+null_draws["pass"] = bool(nulls) and null_draws["consistent_with_alpha"] and (
+    pooled is None or pooled["p"] >= 0.05)
+effect_cases = [c for c in cases if c["hidden"]["effect"] != "none"]
+proof = {"schema": "repose.synthetic_proof/2", "held_out_ratio_max": ratio_max,
          "cases": cases, "null_draws": null_draws,
-         "pass": bool(cases) and all(c["pass"] for c in cases)}
+         "effect_cases_pass": bool(effect_cases) and all(c["pass"] for c in effect_cases),
+         "pass": bool(effect_cases) and all(c["pass"] for c in effect_cases)
+         and null_draws["pass"]}
 write_json(snakemake.output.proof, proof)
 
 fig, ax = plt.subplots(figsize=(1.6 * len(cases) + 2, 3.2))
