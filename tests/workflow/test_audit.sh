@@ -52,12 +52,14 @@ mv "$WORK/roots.json.orig" "$R/roots.json"; rm -f "$R/.result.h5.tmp.999"
 "$AUDIT" audit "$R" > /dev/null 2>&1 && pass "audit clean again after restoring" || fail "audit restore" "still dirty"
 
 # A run whose job was killed left the engine's temporary beside it: the re-run removes it, logs
-# that, and makes the same bytes (one thread). The originals go back afterwards, mtimes and all,
-# so that the later tests find nothing to re-run.
+# that, and makes the same bytes (one thread; no HDF5 object times). The originals go back
+# afterwards, mtimes and all, with the run's benchmark, so that the later tests find nothing to
+# re-run and the audit nothing changed.
 run_dir=$(dirname "$h5"); id=$(basename "$run_dir"); stage=$(basename "$(dirname "$run_dir")")
-mkdir -p "$WORK/killed" && cp -p "$h5" "$h5.manifest.json" "$WORK/killed/"
+bench=$R/benchmarks/simulate/$stage/$id.tsv  # the report's timing table reads it
+mkdir -p "$WORK/killed" && cp -p "$h5" "$h5.manifest.json" "$bench" "$WORK/killed/"
 rm "$h5" "$h5.manifest.json" && touch "$run_dir/.result.h5.tmp.999"
-if smoke "$h5" > "$WORK/killed.log" 2>&1; then
+if smoke --rerun-incomplete "$h5" > "$WORK/killed.log" 2>&1; then  # an option ends --configfile
   if [ -e "$run_dir/.result.h5.tmp.999" ]; then
     fail "killed job's temporary" "still in $run_dir after the re-run"
   elif ! grep -q "removed .result.h5.tmp.999" "$R/logs/simulate/$stage/$id.log"; then
@@ -72,6 +74,7 @@ else
 fi
 rm -f "$run_dir/.result.h5.tmp.999"
 cp -p "$WORK/killed/result.h5" "$WORK/killed/result.h5.manifest.json" "$run_dir/"
+cp -p "$WORK/killed/$id.tsv" "$bench"
 "$AUDIT" audit "$R" > /dev/null 2>&1 && pass "audit clean with the first run's files back" \
   || fail "audit after re-run" "$("$AUDIT" audit "$R" 2>&1 | head -5)"
 finish
