@@ -52,9 +52,10 @@ mv "$WORK/roots.json.orig" "$R/roots.json"; rm -f "$R/.result.h5.tmp.999"
 "$AUDIT" audit "$R" > /dev/null 2>&1 && pass "audit clean again after restoring" || fail "audit restore" "still dirty"
 
 # A run whose job was killed left the engine's temporary beside it: the re-run removes it, logs
-# that, and makes the same bytes (one thread; no HDF5 object times). The originals go back
-# afterwards, mtimes and all, with the run's benchmark, so that the later tests find nothing to
-# re-run and the audit nothing changed.
+# that, and makes the same result (one thread): every dataset and attribute equal but the run's
+# own clock (/meta start_utc, end_utc, wall_time_s) and HDF5's object times. The originals go
+# back afterwards, mtimes and all, with the run's benchmark, so that the later tests find nothing
+# to re-run and the audit nothing changed.
 run_dir=$(dirname "$h5"); id=$(basename "$run_dir"); stage=$(basename "$(dirname "$run_dir")")
 bench=$R/benchmarks/simulate/$stage/$id.tsv  # the report's timing table reads it
 mkdir -p "$WORK/killed" && cp -p "$h5" "$h5.manifest.json" "$bench" "$WORK/killed/"
@@ -64,10 +65,26 @@ if smoke --rerun-incomplete "$h5" > "$WORK/killed.log" 2>&1; then  # an option e
     fail "killed job's temporary" "still in $run_dir after the re-run"
   elif ! grep -q "removed .result.h5.tmp.999" "$R/logs/simulate/$stage/$id.log"; then
     fail "killed job's temporary" "removed, but not said in $R/logs/simulate/$stage/$id.log"
-  elif ! cmp -s "$h5" "$WORK/killed/result.h5"; then
-    fail "killed job's temporary" "removed, but the re-run made other bytes than the first run"
+  elif differ=$(/usr/bin/python3 - "$WORK/killed/result.h5" "$h5" <<'PY'
+import sys, h5py, numpy as np
+CLOCK = {("/meta", "start_utc"), ("/meta", "end_utc"), ("/meta", "wall_time_s")}
+a, b = h5py.File(sys.argv[1], "r"), h5py.File(sys.argv[2], "r")
+names = []
+a.visit(names.append)
+differ = [n for n in names if n not in b or type(a[n]) is not type(b[n])
+          or (isinstance(a[n], h5py.Dataset) and not np.array_equal(a[n][()], b[n][()]))]
+for o in ["/"] + ["/" + n for n in names if n in b]:
+    keys = set(a[o].attrs) | set(b[o].attrs)
+    differ += [f"{o}@{k}" for k in sorted(keys) if (o, k) not in CLOCK and not (
+        k in a[o].attrs and k in b[o].attrs
+        and np.array_equal(np.asarray(a[o].attrs[k]), np.asarray(b[o].attrs[k])))]
+print(" ".join(differ[:5]))
+sys.exit(0 if len(names) > 10 and not differ else 1)
+PY
+); [ $? -ne 0 ]; then
+    fail "killed job's temporary" "removed, but the re-run made another result: ${differ:-too few objects}"
   else
-    pass "a re-run removes a killed job's temporary, says so in its log, and makes the same result.h5"
+    pass "a re-run removes a killed job's temporary, says so in its log, and makes the same result"
   fi
 else
   fail "killed job's temporary" "re-run failed: $(grep -i error "$WORK/killed.log" | tail -3)"

@@ -1,39 +1,19 @@
 #include "io/h5_io.hpp"
 
 namespace repose::io {
-namespace {
-
-H5::DSetCreatPropList untimed_dataset() {
-  H5::DSetCreatPropList p;
-  H5Pset_obj_track_times(p.getId(), false);
-  return p;
-}
-
-}  // namespace
-
-H5::Group create_group(const H5::H5Location& parent, const std::string& name) {
-  const hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
-  H5Pset_obj_track_times(gcpl, false);
-  const hid_t id = H5Gcreate2(parent.getId(), name.c_str(), H5P_DEFAULT, gcpl, H5P_DEFAULT);
-  H5Pclose(gcpl);
-  if (id < 0) throw H5::GroupIException("create_group", "cannot create group " + name);
-  H5::Group g(id);  // takes a reference of its own
-  H5Gclose(id);
-  return g;
-}
 
 void write_doubles(H5::Group& g, const std::string& name, const std::vector<double>& v,
                    hsize_t cols) {
   hsize_t d[2] = {cols ? v.size() / cols : v.size(), cols};
   H5::DataSpace sp(cols ? 2 : 1, d);
-  auto ds = g.createDataSet(name, H5::PredType::NATIVE_DOUBLE, sp, untimed_dataset());
+  auto ds = g.createDataSet(name, H5::PredType::NATIVE_DOUBLE, sp);
   if (!v.empty()) ds.write(v.data(), H5::PredType::NATIVE_DOUBLE);
 }
 
 void write_ints(H5::Group& g, const std::string& name, const std::vector<int>& v) {
   hsize_t d[1] = {v.size()};
   H5::DataSpace sp(1, d);
-  auto ds = g.createDataSet(name, H5::PredType::STD_I32LE, sp, untimed_dataset());
+  auto ds = g.createDataSet(name, H5::PredType::STD_I32LE, sp);
   if (!v.empty()) ds.write(v.data(), H5::PredType::NATIVE_INT);
 }
 
@@ -41,7 +21,7 @@ void write_int64s(H5::Group& g, const std::string& name, const std::vector<std::
                   hsize_t cols) {
   hsize_t d[2] = {cols ? v.size() / cols : v.size(), cols};
   H5::DataSpace sp(cols ? 2 : 1, d);
-  auto ds = g.createDataSet(name, H5::PredType::STD_I64LE, sp, untimed_dataset());
+  auto ds = g.createDataSet(name, H5::PredType::STD_I64LE, sp);
   if (!v.empty()) ds.write(v.data(), H5::PredType::NATIVE_INT64);
 }
 

@@ -16,11 +16,6 @@ struct QuietHdf5 {
   QuietHdf5() { H5::Exception::dontPrint(); }
 };
 
-// Groups and datasets are made without HDF5's object times (on by default), so that a run
-// writes the same bytes every time it is made: a re-run then checks out against the manifests
-// that name the first (repose audit), and two results differ only where their content does.
-H5::Group create_group(const H5::H5Location& parent, const std::string& name);
-
 // cols = 0 writes a 1-D dataset; otherwise v.size()/cols rows of cols columns.
 void write_doubles(H5::Group& g, const std::string& name, const std::vector<double>& v,
                    hsize_t cols);

@@ -25,7 +25,7 @@ ResultWriter::ResultWriter(const std::filesystem::path& final_path, const Simula
     : final_(final_path), tmp_(temporary_path_for(final_path)), spec_(spec) {
   QuietHdf5 quiet;
   file_ = std::make_unique<H5::H5File>(tmp_.string(), H5F_ACC_TRUNC);
-  create_group(*file_, "/snapshots");
+  file_->createGroup("/snapshots");
 }
 
 ResultWriter::~ResultWriter() {
@@ -36,7 +36,7 @@ ResultWriter::~ResultWriter() {
 }
 
 void ResultWriter::write_state(const std::string& name, const Solver& s) {
-  H5::Group g = create_group(*file_, name);
+  H5::Group g = file_->createGroup(name);
   write_double_attribute(g, "time", s.time());
   const int n = s.clump_count(), m = s.sphere_count();
   std::vector<Vec3> x(n), v(n), w(n), sp(m);
@@ -83,7 +83,7 @@ void ResultWriter::finish(const Solver& s, const TimeSeries& ts, const RunSummar
   write_string_attribute(f, "format", "repose-result");
   write_int64_attribute(f, "format_version", 1);
 
-  H5::Group meta = create_group(f, "/meta");
+  H5::Group meta = f.createGroup("/meta");
   write_string_attribute(meta, "engine_version", engine_version());
   write_string_attribute(meta, "git_commit", git_commit());
   write_string_attribute(meta, "engine_source_hash", engine_source_hash());
@@ -108,10 +108,10 @@ void ResultWriter::finish(const Solver& s, const TimeSeries& ts, const RunSummar
   write_int64_attribute(meta, "particles_requested", sum.requested);
   write_int64_attribute(meta, "neighbor_rebuilds", sum.neighbor_rebuilds);
 
-  H5::Group templates = create_group(f, "/templates");
+  H5::Group templates = f.createGroup("/templates");
   for (size_t k = 0; k < spec_.templates.size(); ++k) {
     const auto& t = spec_.templates[k];
-    H5::Group g = create_group(templates, std::to_string(k));
+    H5::Group g = templates.createGroup(std::to_string(k));
     write_string_attribute(g, "name", t.name);
     write_string_attribute(g, "material", spec_.materials[t.material].name);
     write_double_attribute(g, "mass", t.mass);
@@ -125,13 +125,13 @@ void ResultWriter::finish(const Solver& s, const TimeSeries& ts, const RunSummar
     write_doubles(g, "spheres", sp, 4);
   }
 
-  H5::Group walls = create_group(f, "/walls");
+  H5::Group walls = f.createGroup("/walls");
   std::vector<std::string> names;
   const size_t nw = spec_.walls.size();
   for (size_t w = 0; w < nw; ++w) {
     const auto& wall = spec_.walls[w];
     names.push_back(wall.name);
-    H5::Group g = create_group(walls, wall.name);
+    H5::Group g = walls.createGroup(wall.name);
     write_string_attribute(g, "type", to_string(wall.type));
     write_string_attribute(g, "material", spec_.materials[wall.material].name);
     std::vector<double> d;
@@ -141,7 +141,7 @@ void ResultWriter::finish(const Solver& s, const TimeSeries& ts, const RunSummar
   }
   write_string_list_attribute(walls, "names", names);
 
-  H5::Group series = create_group(f, "/timeseries");
+  H5::Group series = f.createGroup("/timeseries");
   write_doubles(series, "time", ts.time, 0);
   write_doubles(series, "ke_translational", ts.ke_translational, 0);
   write_doubles(series, "ke_rotational", ts.ke_rotational, 0);

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "io/h5_io.hpp"
 #include "repose/atomic_file.hpp"
+#include "io/h5_io.hpp"
 #include "repose/error.hpp"
 
 namespace repose::measure {
@@ -163,7 +163,6 @@ ParticleState read_state(const std::filesystem::path& path, const std::string& g
 
 namespace {
 
-using io::create_group;
 using io::flatten;
 using io::write_double_attribute;
 using io::write_doubles;
@@ -171,7 +170,7 @@ using io::write_ints;
 using io::write_string_attribute;
 
 void write_group(H5::H5File& f, const std::string& name, const ParticleState& s) {
-  H5::Group g = create_group(f, name);
+  H5::Group g = f.createGroup(name);
   write_double_attribute(g, "time", std::isfinite(s.time) ? s.time : 0.0);
   const std::size_t n = s.clump_count();
   write_doubles(g, "position", flatten(s.position), 3);
@@ -200,10 +199,10 @@ void write_state_file(const std::filesystem::path& path, const StateFileContents
     const long long version = 1;
     f.createAttribute("format_version", H5::PredType::NATIVE_INT64, scalar)
         .write(H5::PredType::NATIVE_LLONG, &version);
-    H5::Group templates = create_group(f, "/templates");
+    H5::Group templates = f.createGroup("/templates");
     for (std::size_t k = 0; k < c.templates.size(); ++k) {
       const auto& t = c.templates[k];
-      H5::Group g = create_group(templates, std::to_string(k));
+      H5::Group g = templates.createGroup(std::to_string(k));
       write_string_attribute(g, "name", t.name);
       write_double_attribute(g, "mass", t.mass);
       std::vector<double> sp;

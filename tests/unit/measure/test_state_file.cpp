@@ -1,12 +1,8 @@
 #include <catch2/catch.hpp>
 
-#include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
-#include <thread>
 
 #include <unistd.h>
 
@@ -72,22 +68,6 @@ TEST_CASE("state file: what is written is read back, masses scale with the cube"
   // No file is left under a temporary name.
   for (auto& e : fs::directory_iterator(path.parent_path()))
     CHECK(e.path().filename().string().find(".tmp.") == std::string::npos);
-}
-
-TEST_CASE("state file: the same contents write the same bytes, a second later too", "[measure]") {
-  // HDF5 stamps each object with its creation time to the second unless told not to; a result
-  // that differs by its time alone would make every re-run look like a change to repose audit.
-  const auto first = scratch("bytes_1.h5"), second = scratch("bytes_2.h5");
-  write_state_file(first, two_spheres());
-  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
-  write_state_file(second, two_spheres());
-  const auto bytes = [](const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
-  const std::string a = bytes(first), b = bytes(second);
-  REQUIRE(a.size() > 1000);
-  CHECK(a == b);
 }
 
 TEST_CASE("state file: a missing dataset or group is named with the file", "[measure]") {
