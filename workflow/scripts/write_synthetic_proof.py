@@ -116,7 +116,7 @@ for k, c in enumerate(cases):
     h = c["held_out_rms_normalised_error"]
     ax.bar(k - 0.2, h["before"] or 0, 0.4, color="0.55", label="before the loop" if k == 0 else None)
     ax.bar(k + 0.2, h["after"] or 0, 0.4, color="tab:green" if c["pass"] else "tab:red",
-           label="after (green: case passes, red: fails)" if k == 0 else None)
+           label="after (green: case passes; red: fails, or a null draw flagged)" if k == 0 else None)
     if c["hidden"]["effect"] != "none" and h["before"]:
         ax.plot([k + 0.0, k + 0.4], [ratio_max * h["before"]] * 2, "k--", lw=0.8,
                 label=f"{ratio_max:g} × before" if k == 0 else None)
