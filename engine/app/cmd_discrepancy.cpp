@@ -28,6 +28,7 @@ constexpr const char* kUsage =
                           [--sensitivity sens.csv] [--fit CONTAINER=fit.json]... [--root x1,x2]
                           [--fit-sensitivity D1,D2] [--alpha 0.05] [--calibrated K]
                           [--fitted K] [--base-refit linear|surfaces --box a1,b1,a2,b2]
+                          [--null-draws 4000]
 
 Residual (measured mean - verification mean) on every observable both files have, with its
 noise; chi^2 against noise; with --sensitivity (common-seed finite differences: rows
@@ -45,7 +46,10 @@ with K parameters (a recalibration round's), so chi^2 as it stands has n - K deg
 --base-refit surfaces (needs --fit-sensitivity): the base model's mu_s, mu_r are refitted on the
 fitted surfaces themselves, nonlinearly, inside the box a1 <= mu_s <= b1, a2 <= mu_r <= b2
 (the design's range), and the attribution is made about that point; the default, linear, is
-one linear step about the root. See docs/discrepancy.md.
+one linear step about the root. --null-draws N: the refit's p-values (the gate's and each
+candidate's) come from N parametric bootstrap draws of the replicates under "no model-form
+error", because weights estimated from 3-5 replicates give chi^2 heavier tails; 0 takes the
+chi^2 tails instead. See docs/discrepancy.md.
 )";
 
 using repose::app::read_json_file;
@@ -163,7 +167,7 @@ int run_discrepancy(const std::vector<std::string>& args) {
   const repose::app::Options opts(
       args,
       {"measured", "verification", "sensitivity", "root", "fit-sensitivity", "alpha", "calibrated",
-       "fitted", "base-refit", "box", "out"},
+       "fitted", "base-refit", "box", "null-draws", "out"},
       {"fit"});
   if (opts.help()) {
     fmt::print("{}", kUsage);
@@ -189,6 +193,11 @@ int run_discrepancy(const std::vector<std::string>& args) {
   if (!(options.alpha > 0 && options.alpha < 1)) {
     throw repose::InputError("command line", "--alpha", "must lie strictly between 0 and 1");
   }
+  NullDistributionOptions null_options;
+  const double null_draws = opts.number_or("null-draws", null_options.draws);
+  if (null_draws < 0 || null_draws > 1e7 || null_draws != std::floor(null_draws))
+    throw repose::InputError("command line", "--null-draws", "must be an integer from 0 to 1e7");
+  null_options.draws = static_cast<int>(null_draws);
 
   const auto measured = repose::analysis::CsvTable::read(measured_path);
   const auto verification = verification_runs(repose::analysis::CsvTable::read(verification_path));
@@ -233,7 +242,7 @@ int run_discrepancy(const std::vector<std::string>& args) {
   auto splits = error_splits(surfaces, root, residuals);
   DiscrepancyReport report =
       analyse(std::move(residuals), std::move(split), sens_path.value_or("--fit-sensitivity"),
-              options, std::move(relinearisation));
+              options, std::move(relinearisation), null_options);
   report.error_splits = std::move(splits);
 
   json doc = to_json(report);
@@ -249,7 +258,9 @@ int run_discrepancy(const std::vector<std::string>& args) {
       {"calibrated", options.calibrated_without_sensitivity},
       {"fitted", options.fitted_parameters},
       {"base_refit", base_refit},
-      {"box", opts.get("box") ? json(*opts.get("box")) : json(nullptr)}};
+      {"box", opts.get("box") ? json(*opts.get("box")) : json(nullptr)},
+      {"null_draws", null_options.draws},
+      {"null_seed", null_options.seed}};
   doc["engine_version"] = repose::engine_version();
   repose::write_text_atomically(out, doc.dump(2) + "\n");
   fmt::print("{}\n", report.decision.verdict);

@@ -9,6 +9,14 @@ def _p(v):
     return "–" if v is None else (f"{v:.2g}" if v >= 1e-3 else f"{v:.1e}")
 
 
+def _p_source(gate):
+    """Where the gate's p came from; a schema-1 discrepancy.json has only the chi-square tail."""
+    if gate.get("p_method") == "parametric bootstrap":
+        return (f", from {gate['null_draws']} bootstrap draws; the χ² tail would say "
+                f"{_p(gate['p_chi_square'])}")
+    return ""
+
+
 def loop_section(discrepancy, before_after, summary, root_choice):
     d, s = discrepancy, summary
     dec = d["decision"]
@@ -44,7 +52,7 @@ def loop_section(discrepancy, before_after, summary, root_choice):
     out.append(f"<p>χ² at the root {fmt(chi['at_root']['value'])} on {chi['at_root']['dof']} dof "
                f"(p {_p(chi['at_root']['p'])}); after refitting μs, μr{how} "
                f"{fmt(chi['after_refit']['value'])} on {chi['after_refit']['dof']} dof "
-               f"(p {_p(chi['after_refit']['p'])}).</p>")
+               f"(p {_p(chi['after_refit']['p'])}{_p_source(chi['after_refit'])}).</p>")
     if d["error_split"]:
         rows = [[e["container"], e["observable"], fmt(e["residual"]),
                  f"{fmt(e['surrogate_error'])} ± {fmt(e['surrogate_error_se'])}",
@@ -67,8 +75,13 @@ def loop_section(discrepancy, before_after, summary, root_choice):
             ["effect", "step θ", "‖P s‖_W", "cos with μs, μr", "identifiable", "T", "p",
              "AIC (base " + fmt(d["base_refit"]["aic"]) + ")", "fitted θ ± se"], rows)
             + "<p class=note>‖P s‖_W: what μs and μr cannot mimic of one plausible step, in noise "
-              "sds (identifiable ≥ 1). T ~ χ²(1) under “no such effect”; a pick needs p below "
-              f"α/K = {_p(dec['candidate_threshold'])} and an AIC gain of at least 2.</p>")
+              "sds (identifiable ≥ 1). p: how often T is at least as large under “no such "
+              "effect”, "
+              + ("in the gate's bootstrap draws (T would be χ²(1) with known weights)"
+                 if chi["after_refit"].get("p_method") == "parametric bootstrap"
+                 else "from χ²(1)")
+              + f"; a pick needs p below α/K = {_p(dec['candidate_threshold'])} and an AIC gain "
+                "of at least 2.</p>")
     else:
         out.append("<p class=note>No sensitivity runs: " + html.escape(
             root_choice.get("why_no_sensitivities") or "no candidates were given") + "</p>")

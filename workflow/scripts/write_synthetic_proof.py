@@ -93,7 +93,11 @@ gates = [c["chi_square_after_refit"] for c in nulls
          if c["chi_square_after_refit"] and c["chi_square_after_refit"].get("dof")]
 pooled = None
 if gates:
-    value, dof = sum(g["value"] for g in gates), sum(int(g["dof"]) for g in gates)
+    # A bootstrap gate's statistic is not chi-square(dof) under the null, its p is uniform: the
+    # chi-square(dof) quantile of that p is what adds up across independent draws. A chi-square
+    # gate (no equivalent recorded) is its own.
+    value = sum(g.get("equivalent_chi_square", g["value"]) for g in gates)
+    dof = sum(int(g["dof"]) for g in gates)
     pooled = {"value": value, "dof": dof, "p": chi_square_upper_tail(value, dof),
               "cases": len(gates)}
 null_draws["pooled_gate_chi_square"] = pooled

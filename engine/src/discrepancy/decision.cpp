@@ -12,8 +12,10 @@ std::string base_chi_square_text(const Attribution& a) {
   const char* how = a.calibration_parameters > 0 ? "after refitting the calibration parameters"
                                                  : "with the calibration parameters held at "
                                                    "the root";
-  return fmt::format("chi2 = {:.3g} on {} dof {} (p = {:.3g})", a.base.chi_square, a.base.dof, how,
-                     *a.base.p);
+  const std::string source =
+      a.base_p_from_null_draws ? fmt::format(", from {} bootstrap draws", a.null_draws) : "";
+  return fmt::format("chi2 = {:.3g} on {} dof {} (p = {:.3g}{})", a.base.chi_square, a.base.dof,
+                     how, *a.base.p, source);
 }
 
 // The candidate that comes closest to being identifiable, for the message.

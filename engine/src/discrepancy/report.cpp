@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <gsl/gsl_cdf.h>
 
 #include "repose/error.hpp"
 
@@ -57,7 +58,7 @@ json corrected_json(const ResidualSet& set, const LinearFit& fit) {
                     {"before", r.residual},
                     {"after", after},
                     {"z_before", r.z()},
-                    {"z_after", after / r.noise_standard_error()}});
+                    {"z_after", normal_score(after / r.standard_error(), r.dof)}});
   }
   return rows;
 }
@@ -101,11 +102,30 @@ json split_json(const ErrorSplit& s) {
           {"rest_z", optional_number(s.rest_z())}};
 }
 
+// The gate. `equivalent_chi_square` is the chi^2(dof) quantile of p: what adds up across
+// independent draws (a pooled test of several null draws) when p is the bootstrap's.
+json after_refit_json(const Attribution& a) {
+  const auto& p = a.base.p;
+  const bool drawn = a.base_p_from_null_draws;
+  json equivalent = nullptr;
+  if (p && a.base.dof > 0)
+    equivalent = drawn ? gsl_cdf_chisq_Qinv(*p, a.base.dof) : a.base.chi_square;
+  return {{"value", a.base.chi_square},
+          {"dof", a.base.dof},
+          {"p", optional_number(p)},
+          {"p_method", drawn ? "parametric bootstrap" : "chi-square"},
+          {"null_draws", drawn ? a.null_draws : 0},
+          {"p_chi_square", optional_number(drawn ? a.base_p_chi_square : p)},
+          {"equivalent_chi_square", equivalent},
+          {"calibration_parameters", a.calibration_parameters}};
+}
+
 }  // namespace
 
 DiscrepancyReport analyse(ResidualSet residuals, std::optional<SensitivitySplit> sensitivities,
                           const std::string& sensitivity_source, const DecisionOptions& options,
-                          std::optional<Relinearisation> relinearisation) {
+                          std::optional<Relinearisation> relinearisation,
+                          const NullDistributionOptions& null_options) {
   const Eigen::Index n = static_cast<Eigen::Index>(residuals.rows.size());
   Eigen::MatrixXd j(n, 0);
   std::vector<CandidateSignature> candidates;
@@ -132,9 +152,11 @@ DiscrepancyReport analyse(ResidualSet residuals, std::optional<SensitivitySplit>
                      "these observables, so they cannot be refitted separately");
   }
   auto& a = report.attribution;
+  // Nothing is refitted at the root, so each observable's normal score is exact there; with
+  // plain weights t^2 would add up heavy tails.
+  a.chi_square_at_root = report.residuals.normal_score_chi_square();
+  a.p_at_root = chi_square_p(a.chi_square_at_root, a.dof_at_root);
   if (relinearisation) {
-    a.chi_square_at_root = at_root.dot(weights * at_root);
-    a.p_at_root = chi_square_p(a.chi_square_at_root, a.dof_at_root);
     // Every fit's calibration coefficients counted from the root: point - root, in steps.
     for (int k = 0; k < 2; ++k) {
       const double shift = (relinearisation->point[k] - relinearisation->root[k]) /
@@ -145,10 +167,29 @@ DiscrepancyReport analyse(ResidualSet residuals, std::optional<SensitivitySplit>
     }
     report.relinearisation = std::move(relinearisation);
   }
-  if (!report.sensitivities && options.calibrated_without_sensitivity > 0) {
-    a.calibration_parameters = options.calibrated_without_sensitivity;
-    a.base.dof = static_cast<int>(n) - options.calibrated_without_sensitivity;
-    if (a.base.dof <= 0) a.base.p.reset();
+  if (null_options.draws > 0 && (j.cols() > 0 || !candidates.empty())) {
+    const NullPValues p = null_p_values(report.residuals, j, candidates, a, null_options);
+    a.null_draws = p.draws;
+    if (j.cols() > 0) {
+      a.base_p_chi_square = a.base.p;
+      a.base.p = p.base;
+      a.base_p_from_null_draws = true;
+    }
+    for (std::size_t k = 0; k < a.candidates.size(); ++k) {
+      a.candidates[k].p_chi_square = a.candidates[k].p;
+      a.candidates[k].p = p.candidates[k];
+    }
+  }
+  if (j.cols() == 0) {
+    // Nothing refitted: the base model is the root, tested as chi^2 at the root is.
+    a.base.chi_square = a.chi_square_at_root;
+    a.base.aic = a.base.chi_square;
+    if (!report.sensitivities && options.calibrated_without_sensitivity > 0) {
+      a.calibration_parameters = options.calibrated_without_sensitivity;
+      a.base.dof = static_cast<int>(n) - options.calibrated_without_sensitivity;
+    }
+    a.base.p = chi_square_p(a.base.chi_square, a.base.dof);
+    a.base_p_chi_square = a.base.p;
   }
   if (options.fitted_parameters > 0) {
     if (static_cast<int>(n) <= options.fitted_parameters)
@@ -200,6 +241,7 @@ json to_json(const DiscrepancyReport& report) {
     entry["identifiable"] = c.identifiable;
     entry["t"] = optional_number(c.t);
     entry["p"] = optional_number(c.p);
+    entry["p_chi_square"] = optional_number(a.null_draws > 0 ? c.p_chi_square : c.p);
     entry["augmented"] = nullptr;
     if (c.augmented) {
       auto columns = calibration;
@@ -226,11 +268,7 @@ json to_json(const DiscrepancyReport& report) {
              {{"value", a.chi_square_at_root},
               {"dof", a.dof_at_root},
               {"p", optional_number(a.p_at_root)}}},
-            {"after_refit",
-             {{"value", a.base.chi_square},
-              {"dof", a.base.dof},
-              {"p", optional_number(a.base.p)},
-              {"calibration_parameters", a.calibration_parameters}}}}},
+            {"after_refit", after_refit_json(a)}}},
           {"error_split", splits},
           {"calibration", calibration_json},
           {"base_refit", base_refit},

@@ -52,12 +52,37 @@ Eigen::VectorXd ResidualSet::residuals() const {
 
 Eigen::VectorXd ResidualSet::variances() const {
   Eigen::VectorXd v(rows.size());
-  for (std::size_t i = 0; i < rows.size(); ++i) v[i] = rows[i].noise_variance;
+  for (std::size_t i = 0; i < rows.size(); ++i) v[i] = rows[i].variance;
   return v;
+}
+
+double ResidualSet::normal_score_chi_square() const {
+  double sum = 0;
+  for (const auto& row : rows) sum += row.z() * row.z();
+  return sum;
 }
 
 Eigen::MatrixXd ResidualSet::weights() const {
   return variances().cwiseInverse().asDiagonal();
+}
+
+ObservableResidual residual_of(ObservableKey key, std::string unit, const SampleStats& measured,
+                               const SampleStats& simulated) {
+  ObservableResidual row;
+  row.key = std::move(key);
+  row.unit = std::move(unit);
+  row.measured = measured;
+  row.simulated = simulated;
+  row.residual = measured.mean - simulated.mean;
+  row.variance = std::pow(measured.standard_error(), 2) + std::pow(simulated.standard_error(), 2);
+  if (!(row.variance > 0)) return row;
+  row.dof = welch_dof(measured, simulated);
+  // z = ratio * t, so the residual / z that gives z back is se / ratio.
+  const double t = row.t();
+  const double ratio =
+      std::abs(t) < 1e-8 ? normal_score(1e-9, row.dof) / 1e-9 : normal_score(t, row.dof) / t;
+  row.noise_variance = row.variance / (ratio * ratio);
+  return row;
 }
 
 ResidualSet assemble_residuals(const analysis::CsvTable& measured, const RunTable& verification) {
@@ -83,26 +108,14 @@ ResidualSet assemble_residuals(const analysis::CsvTable& measured, const RunTabl
     }
     // measured_target names the measured file when it has fewer than two replicates.
     const auto m = analysis::measured_target(measured, k.container, k.observable);
-    ObservableResidual row;
-    row.key = k;
-    row.unit = m.unit;
-    row.measured = {m.target.mean, m.target.sd, m.target.n};
-    row.simulated = sample_stats(sim);
-    row.residual = row.measured.mean - row.simulated.mean;
-    row.variance =
-        std::pow(row.measured.standard_error(), 2) + std::pow(row.simulated.standard_error(), 2);
+    ObservableResidual row =
+        residual_of(k, m.unit, {m.target.mean, m.target.sd, m.target.n}, sample_stats(sim));
     if (!(row.variance > 0)) {
       throw InputError(verification.source, k.observable,
                        fmt::format("container '{}': every measured and simulated replicate is "
                                    "identical, so the residual has no noise scale",
                                    k.container));
     }
-    row.dof = welch_dof(row.measured, row.simulated);
-    // z = ratio * t, so the residual / z that gives z back is se / ratio.
-    const double t = row.t();
-    const double ratio =
-        std::abs(t) < 1e-8 ? normal_score(1e-9, row.dof) / 1e-9 : normal_score(t, row.dof) / t;
-    row.noise_variance = row.variance / (ratio * ratio);
     set.rows.push_back(std::move(row));
   }
   if (set.rows.empty()) {

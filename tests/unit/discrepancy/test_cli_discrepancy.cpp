@@ -135,7 +135,7 @@ TEST_CASE("repose discrepancy names the hidden effect and recovers its strength"
   INFO(run.err);
   REQUIRE(run.exit_code == 0);
   const json d = json::parse(w.read("d.json"));
-  CHECK(d["schema"] == "repose.discrepancy/1");
+  CHECK(d["schema"] == "repose.discrepancy/2");
 
   const auto& res = d["residuals"];
   REQUIRE(res.size() == kObs.size());
@@ -174,10 +174,22 @@ TEST_CASE("repose discrepancy names the hidden effect and recovers its strength"
   CHECK(d["chi_square"]["at_root"]["value"].get<double>() == Approx(chi2_root).epsilon(1e-9));
   CHECK(d["chi_square"]["at_root"]["dof"] == 6);
   CHECK(d["chi_square"]["after_refit"]["dof"] == 4);
-  const double chi2_refit = d["chi_square"]["after_refit"]["value"];
-  CHECK(d["chi_square"]["after_refit"]["p"].get<double>() ==
+  const auto& gate = d["chi_square"]["after_refit"];
+  const double chi2_refit = gate["value"];
+  // The chi^2 tail is kept beside the bootstrap's p, which decides: 3 replicates a side give
+  // the statistic heavier tails, so p is far larger than the tail (1e-10) and still < alpha.
+  CHECK(gate["p_chi_square"].get<double>() ==
         Approx(gsl_cdf_chisq_Q(chi2_refit, 4)).epsilon(1e-12));
-  CHECK(d["chi_square"]["after_refit"]["p"].get<double>() < 0.05);  // beyond noise
+  CHECK(gate["p_method"] == "parametric bootstrap");
+  CHECK(gate["null_draws"] == 4000);
+  CHECK(d["inputs"]["null_draws"] == 4000);
+  const double p_gate = gate["p"];
+  CHECK(p_gate < 0.05);  // beyond noise
+  CHECK(p_gate > gate["p_chi_square"].get<double>());
+  CHECK(p_gate * 4001 == Approx(std::round(p_gate * 4001)).margin(1e-6));  // a count of draws
+  CHECK(gate["equivalent_chi_square"].get<double>() ==
+        Approx(gsl_cdf_chisq_Qinv(p_gate, 4)).epsilon(1e-9));
+  CHECK(run.out.find("from 4000 bootstrap draws") != std::string::npos);
 
   const auto& cand = d["candidates"];
   REQUIRE(cand.size() == 2);
@@ -221,6 +233,24 @@ TEST_CASE("repose discrepancy names the hidden effect and recovers its strength"
         Approx(chi2_root).epsilon(1e-9));
   CHECK(plain["chi_square"]["after_refit"]["dof"] == 6);
   CHECK(plain["chi_square"]["after_refit"]["calibration_parameters"] == 0);
+  CHECK(plain["chi_square"]["after_refit"]["p_method"] == "chi-square");
+  CHECK(plain["chi_square"]["after_refit"]["p"].get<double>() ==
+        Approx(gsl_cdf_chisq_Q(chi2_root, 6)).epsilon(1e-12));
+  // --null-draws 0 takes the chi^2 tails with sensitivities too.
+  const auto known_case_with = [&](const std::string& extra) {
+    return w.repose(write_known_case(w) + " " + extra);
+  };
+  REQUIRE(known_case_with("--null-draws 0").exit_code == 0);
+  const json tails = json::parse(w.read("d.json"));
+  CHECK(tails["chi_square"]["after_refit"]["p_method"] == "chi-square");
+  CHECK(tails["chi_square"]["after_refit"]["p"].get<double>() ==
+        Approx(gsl_cdf_chisq_Q(chi2_refit, 4)).epsilon(1e-12));
+  CHECK(tails["candidates"][0]["p"] == tails["candidates"][0]["p_chi_square"]);
+  for (const char* bad : {"-1", "2.5", "x"}) {
+    const auto refused = known_case_with(std::string("--null-draws ") + bad);
+    CHECK(refused.exit_code == 2);
+    CHECK(refused.err.find("--null-draws") != std::string::npos);
+  }
   CHECK(plain["candidates"].empty());
   CHECK(plain["decision"]["outcome"] == "unexplained residual");
   CHECK(plain["decision"]["verdict"].get<std::string>().find("held at the root") !=

@@ -50,7 +50,8 @@ struct CandidateScore {
   // Only for identifiable candidates: for the others P s is at noise level, and a score built
   // on it would be a ratio of two numbers that mean nothing.
   std::optional<double> t;
-  std::optional<double> p;
+  std::optional<double> p;             // as made: the chi^2(1) tail of t (see null_draws)
+  std::optional<double> p_chi_square;  // the chi^2(1) tail, kept when p is the bootstrap's
   std::optional<LinearFit> augmented;  // coefficients (calibration..., theta)
 };
 
@@ -63,6 +64,12 @@ struct Attribution {
   std::optional<double> p_at_root;  // against chi^2(dof_at_root)
   LinearFit base;                   // r on J
   std::vector<CandidateScore> candidates;
+  // 0: base.p and the candidates' p are chi^2 tails, as attribute() makes them. Otherwise they
+  // come from this many parametric bootstrap draws (null_distribution.hpp), and the chi^2
+  // tails are kept beside them for comparison.
+  int null_draws = 0;
+  bool base_p_from_null_draws = false;  // false without calibration columns: nothing refitted
+  std::optional<double> base_p_chi_square;
 };
 
 // Throws std::invalid_argument for mismatched sizes or a rank-deficient J.

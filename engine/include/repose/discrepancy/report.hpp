@@ -10,12 +10,13 @@
 #include "repose/discrepancy/attribution.hpp"
 #include "repose/discrepancy/decision.hpp"
 #include "repose/discrepancy/error_split.hpp"
+#include "repose/discrepancy/null_distribution.hpp"
 #include "repose/discrepancy/residual.hpp"
 #include "repose/discrepancy/sensitivity.hpp"
 
 namespace repose::discrepancy {
 
-inline constexpr const char* kDiscrepancySchema = "repose.discrepancy/1";
+inline constexpr const char* kDiscrepancySchema = "repose.discrepancy/2";
 inline const std::vector<std::string> kCalibrationParameters = {"static_friction",
                                                                 "rolling_friction"};
 
@@ -41,9 +42,13 @@ struct DiscrepancyReport {
 // With a relinearisation (its sensitivities' calibration columns taken at its point) the
 // attribution is made about the point, chi^2 at the root stays the root's, and every fit's
 // calibration changes are counted from the root, as without one.
+// chi^2 at the root (and the base model's, when nothing is refitted) adds the normal scores z^2;
+// with calibration columns the fits are weighted by 1 / Var r and the gate's and candidates'
+// p-values come from `null_options.draws` bootstrap draws.
 DiscrepancyReport analyse(ResidualSet residuals, std::optional<SensitivitySplit> sensitivities,
                           const std::string& sensitivity_source, const DecisionOptions& options,
-                          std::optional<Relinearisation> relinearisation = std::nullopt);
+                          std::optional<Relinearisation> relinearisation = std::nullopt,
+                          const NullDistributionOptions& null_options = {});
 
 nlohmann::json to_json(const DiscrepancyReport& report);
 

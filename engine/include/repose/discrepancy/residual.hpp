@@ -35,9 +35,11 @@ struct ObservableResidual {
   // sample sds are themselves noisy, and t = residual / se has heavy tails.
   double dof = 0;
   // The variance of a normal residual that is as surprising as t on `dof` degrees of freedom:
-  // (residual / z)^2 with z the normal score of t's two-sided p. This is what weighs the
-  // residual in chi^2; without it one sd that came out small by chance (an sd of 4 replicates
-  // is a third of the true one about one time in twenty) made a z of 5 and a false positive.
+  // (residual / z)^2 with z the normal score of t's two-sided p. It makes z, and chi^2 at the
+  // root (nothing refitted), exact per observable: one sd that came out small by chance (an sd
+  // of 4 replicates is a third of the true one about one time in twenty) made a plain z of 5.
+  // It is not a weight: it depends on the residual itself, so a refit weighted by it would
+  // down-weight exactly the observables whose residual is large (null_distribution.hpp).
   double noise_variance = 0;
   double standard_error() const;        // sqrt(variance)
   double t() const;                     // residual / standard error
@@ -58,13 +60,23 @@ struct ResidualSet {
   std::vector<ObservableKey> not_simulated;
 
   Eigen::VectorXd residuals() const;
-  Eigen::VectorXd variances() const;  // the noise variances
-  // Inverse covariance of the residuals. Diagonal: observables are treated as independent,
+  Eigen::VectorXd variances() const;  // Var r, the Welch variances
+  // Sum of z^2: chi^2 at the root with each observable's small-sample correction.
+  double normal_score_chi_square() const;
+  // The fits' weights, diag(1 / Var r): the estimated inverse covariance, the same whatever the
+  // residual's value (the refit's p-values account for its noise by bootstrap). Diagonal:
+  // observables are treated as independent,
   // because a handful of replicates cannot estimate a 6x6 covariance per container (the
   // sample covariance would be singular), and measured observables are often different
   // specimens.
   Eigen::MatrixXd weights() const;
 };
+
+// One observable's residual from its two samples: variance, Welch dof, noise variance. A
+// residual without variance (every replicate identical on both sides) is returned with zero
+// noise fields; assemble_residuals refuses it.
+ObservableResidual residual_of(ObservableKey key, std::string unit, const SampleStats& measured,
+                               const SampleStats& simulated);
 
 // Pairs in the measured table's order of first appearance. Throws InputError naming the file
 // and the observable when a pair has fewer than two replicates on either side (its variance
