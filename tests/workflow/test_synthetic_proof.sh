@@ -6,8 +6,10 @@
 # adds nothing passes; over the two null cases, one flagged is P = 1 - 0.95^2 under
 # Binomial(2, 0.05), and their gate chi-squares pooled, 13.35 on 6 dof plus 9.48 on 5, are 22.83
 # on 11 (p = 0.018676, the value of GSL's gsl_cdf_chisq_Q), so the null arm fails. Made up again
-# with b cut to 0.4 and the gates at 10.0 and 4.0 (pooled 14.0 on 11, p = 0.232993), the proof
-# passes with c still flagged: the null arm is judged as a whole.
+# with b cut to 0.8 of 2.0 and the gates at 10.0 and 4.0 (pooled 14.0 on 11, p = 0.232993), the
+# proof passes with c still flagged: the null arm is judged as a whole. There c's gate is a
+# bootstrap's, statistic 25.0 with p = 0.2 and 10.0 its chi^2(6) quantile: the pool adds the
+# quantile (adding 25.0 would give 29.0 on 11, p = 0.0023, and fail).
 # Then the smoke variety's report shows that proof when config synthetic_proof names it, and a
 # file that is not a proof is refused naming the field.
 source "$(dirname "$0")/lib.sh"
@@ -36,8 +38,11 @@ cases = {  # case: (hidden effect, what the loop found: outcome, chosen, added, 
 }
 if scenario == "second":
     cases["tiny_synthetic_b"] = ("size_std", "effect chosen", "size_std", True, 2.0, 0.8, 30.0, 6)
-    cases["tiny_synthetic_c"] = cases["tiny_synthetic_c"][:6] + (10.0, 6)
+    cases["tiny_synthetic_c"] = cases["tiny_synthetic_c"][:6] + (25.0, 6)
     cases["tiny_synthetic_d"] = cases["tiny_synthetic_d"][:6] + (4.0, 5)
+# A bootstrap gate: its statistic is not chi-square(dof), its p's quantile is.
+bootstrap = {("second", "tiny_synthetic_c"): {"p": 0.2, "p_method": "parametric bootstrap",
+                                              "equivalent_chi_square": 10.0}}
 for name, (effect, outcome, chosen, added, before, after, chi2, dof) in cases.items():
     with open(f"{root}/synthetic/answers/{name}.json", "w") as f:
         json.dump({"case": name, "effect": effect, "theta": 0.3 if effect != "none" else 0.0,
@@ -48,7 +53,8 @@ for name, (effect, outcome, chosen, added, before, after, chi2, dof) in cases.it
                    "added": {"effect": chosen, "theta": 0.2} if added else None,
                    "held_out_rms_normalised_error": {"before": before, "after": after,
                                                      "ratio": after / before},
-                   "chi_square_after_refit": {"value": chi2, "dof": dof, "p": None},
+                   "chi_square_after_refit": {"value": chi2, "dof": dof, "p": None,
+                                              **bootstrap.get((scenario, name), {})},
                    "rounds": []}, f)
 PY
 }

@@ -46,8 +46,8 @@ def _null_sentence(n):
                 + ", ".join(fmt(q, 3) for q in gate_p) + ".")
     g = n.get("pooled_gate_chi_square")
     if g:
-        out += (f" Their gate χ² pooled (a bootstrap gate counts as the χ² quantile of its p): "
-                f"{fmt(g['value'])} on {g['dof']} dof, p = {fmt(g['p'], 3)}"
+        out += (f" Their gate χ² pooled: {fmt(g['value'])} on {g['dof']} "
+                f"dof, p = {fmt(g['p'], 3)} (a bootstrap gate counts as the χ² quantile of its p)"
                 + (" (<b class=bad>the gate statistic runs high on null data</b>)."
                    if g["p"] < 0.05 else "."))
     return f"<p>{out}</p>"
