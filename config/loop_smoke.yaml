@@ -3,7 +3,7 @@
 # the chi-square test is badly anti-conservative), and candidate steps large enough to stand out
 # of the smoke scale's noise (a tiny heap's angle scatters ~3.5 deg between seeds). The mu_s,
 # mu_r sensitivities come from the design's surfaces (paper.yaml's default); their steps here
-# are only the unit they are reported in. Two recalibration rounds (paper.yaml's default).
+# are only the unit they are reported in. Three recalibration rounds (paper.yaml's default).
 # Two replicates per design point: the mu_s, mu_r sensitivities are the gradients of the design's
 # surfaces at the root, and with one replicate (a tiny heap's angle scatters ~3.5 deg) they were
 # too noisy near the edge of the design: case a's recalibrated mu_s came out 0.205 against the

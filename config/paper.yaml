@@ -36,8 +36,9 @@ loop:
   alpha: 0.05
   pairs: 3              # common-seed pairs per container (the first verification replicates)
   after_replicates: 5   # runs per container of the recalibrated model, each round
-  rounds: 2             # recalibration rounds at most: round 1 adds the effect, round 2 is one
-                        # more step from round 1's runs (ends early when within noise)
+  rounds: 3             # recalibration rounds at most: round 1 adds the effect, each later one
+                        # is one more step from the last round's runs, or half of it when those
+                        # fitted worse than the last kept (ends early when within noise)
   # Where the sensitivities to mu_s and mu_r come from: "surfaces", the gradients at the root of
   # quadratic surfaces fitted over the design runs to every measured observable (no runs, and
   # far less noise than a few pairs); "runs", common-seed finite differences at the root.

@@ -1,18 +1,22 @@
 #!/usr/bin/env bash
 # The loop's recalibration rounds on made-up discrepancies, in seconds (the loop test,
-# test_loop.sh, takes these paths only when its data happen to lead there): round 1's step asks
-# for size_std 0.5, beyond the candidate's limit of 0.3 (config/loop_smoke.yaml), and must be
-# clamped to 0.3 with the clamp recorded; round 1's runs then fit the measured data worse than
-# the verification did (chi^2 9 against 5), so round 2 must stop, and the loop must report
-# "repair rejected", add nothing, and give the model before as the model after.
+# test_loop.sh, takes these paths only when its data happen to lead there). Two rounds:
+# round 1's step asks for size_std 0.5, beyond the candidate's limit of 0.3
+# (config/loop_smoke.yaml), and must be clamped to 0.3 with the clamp recorded. Round 1's runs
+# then fit the measured data worse than the verification did (chi^2 9 against 5), so its step
+# is rejected and round 2 must go half as far from the root: mu_s 0.3 -> 0.31 (round 1: 0.32),
+# mu_r 0.05 -> 0.045 (0.04), size_std 0.15 (0.3). If round 2's runs fit worse too (chi^2 7),
+# the loop must report "repair rejected", add nothing, and give the model before as the model
+# after; if they fit better (chi^2 4), round 2 is the model after, and round 1 is not kept.
 source "$(dirname "$0")/lib.sh"
 scratch_setup
-printf 'results: %s/results\n' "$T" > "$T/rounds.yaml"
+printf 'results: %s/results\nloop:\n  rounds: 2\n' "$T" > "$T/rounds.yaml"
 LOOP=$T/results/tiny/loop
-mkdir -p "$LOOP/round1" "$LOOP/round2"
-/usr/bin/python3 - "$LOOP" <<'PY'
+mkdir -p "$LOOP/round1" "$LOOP/round2" "$LOOP/round3"
+write_inputs() {  # chi^2 of round 2's runs
+/usr/bin/python3 - "$LOOP" "$1" <<'PY'
 import json, sys
-loop = sys.argv[1]
+loop, chi2_round2 = sys.argv[1], float(sys.argv[2])
 
 
 def discrepancy(chi2, chosen):
@@ -31,28 +35,30 @@ def discrepancy(chi2, chosen):
 json.dump({"group": 2, "x1": 0.3, "x2": 0.05, "testable": True}, open(f"{loop}/root.json", "w"))
 json.dump(discrepancy(5.0, "size_std"), open(f"{loop}/discrepancy.json", "w"))
 json.dump(discrepancy(9.0, "size_std"), open(f"{loop}/round2/discrepancy.json", "w"))
-for name, angle in (("verify.csv", 23.0), ("round1/runs.csv", 30.0)):
+json.dump(discrepancy(chi2_round2, "size_std"), open(f"{loop}/round3/discrepancy.json", "w"))
+for name, angle in (("verify.csv", 23.0), ("round1/runs.csv", 30.0), ("round2/runs.csv", 26.0)):
     with open(f"{loop}/{name}", "w") as f:
         f.write("container,replicate,seed,angle\n")
         for c in ("acrylic_box", "aluminium_cylinder"):
             for k, jitter in enumerate((-0.5, 0.0, 0.5)):
                 f.write(f"{c},{k + 1},{k + 10},{angle + jitter}\n")
 PY
-out=$("$SNAKEMAKE" "$LOOP/summary.json" --cores 1 --allowed-rules recalibrate loop_errors \
-  --configfile config/smoke.yaml config/loop_smoke.yaml "$WORK/test.yaml" "$T/rounds.yaml" 2>&1); rc=$?
-if [ $rc -ne 0 ] || [ ! -s "$LOOP/summary.json" ]; then
-  fail "loop rounds ran" "rc=$rc: $(tail -5 <<<"$out")"; finish
-fi
-checks=$(/usr/bin/python3 - "$LOOP" 2>&1 <<'PY'
+}
+run_rounds() {
+  rm -f "$LOOP/summary.json" "$LOOP/before_after.csv"
+  "$SNAKEMAKE" "$LOOP/summary.json" --cores 1 --allowed-rules recalibrate loop_errors \
+    --configfile config/smoke.yaml config/loop_smoke.yaml "$WORK/test.yaml" "$T/rounds.yaml" 2>&1
+}
+check_rounds() {  # scenario: worse or better
+/usr/bin/python3 - "$LOOP" "$1" 2>&1 <<'PY'
 import csv, json, sys
-loop = sys.argv[1]
+loop, scenario = sys.argv[1:]
 r1 = json.load(open(f"{loop}/round1/recalibration.json"))
 r2 = json.load(open(f"{loop}/round2/recalibration.json"))
 s = json.load(open(f"{loop}/summary.json"))
 rows = list(csv.DictReader(open(f"{loop}/before_after.csv")))
-design = list(csv.DictReader(open(f"{loop}/round1/design.csv")))
-
-
+design1 = list(csv.DictReader(open(f"{loop}/round1/design.csv")))
+design2 = list(csv.DictReader(open(f"{loop}/round2/design.csv")))
 failed = 0
 
 
@@ -62,31 +68,59 @@ def check(ok, name, found):
     print(("PASS " if ok else "FAIL ") + name + ("" if ok else f": {found}"))
 
 
-added = r1["added"] or {}
-check(abs(added.get("theta", 0) - 0.3) < 1e-12
-      and {"parameter": "size_std", "value": 0.5, "bound": 0.3} in r1["clamped"],
-      "loop rounds: a step beyond the candidate's limit is clamped to it and recorded",
-      f"added {r1['added']}, clamped {r1['clamped']}")
-check(bool(design) and all(d["effects"] == "size_std=0.3" for d in design),
-      "loop rounds: round 1's runs are laid out at the clamped strength",
-      [d.get("effects") for d in design])
-check(r2["added"] is None and "made the fit worse" in (r2["stopped"] or ""),
-      "loop rounds: round 2 stops when round 1's runs fit worse", r2["stopped"])
-check(s["outcome"] == "repair rejected" and s["added"] is None and s["kept_round"] is None
-      and "Repair rejected" in s["verdict"],
-      "loop rounds: a repair that fits worse than the model before is rejected",
-      {k: s[k] for k in ("outcome", "added", "kept_round")})
-check(bool(rows) and all(r["after_mean"] == r["before_mean"] for r in rows),
-      "loop rounds: after a rejected repair, the model after is the model before",
-      [(r["before_mean"], r["after_mean"]) for r in rows])
+if scenario == "worse":
+    added = r1["added"] or {}
+    check(abs(added.get("theta", 0) - 0.3) < 1e-12
+          and {"parameter": "size_std", "value": 0.5, "bound": 0.3} in r1["clamped"],
+          "loop rounds: a step beyond the candidate's limit is clamped to it and recorded",
+          f"added {r1['added']}, clamped {r1['clamped']}")
+    check(bool(design1) and all(d["effects"] == "size_std=0.3" for d in design1),
+          "loop rounds: round 1's runs are laid out at the clamped strength",
+          [d.get("effects") for d in design1])
+    a2 = r2["added"] or {}
+    halfway = (abs(a2.get("static_friction", 0) - 0.31) < 1e-12
+               and abs(a2.get("rolling_friction", 0) - 0.045) < 1e-12
+               and abs(a2.get("theta", 0) - 0.15) < 1e-12)
+    check(halfway and (r2["damped"] or {}).get("from_round") == 0
+          and r2["start"]["x1"] == 0.3 and r2["start"]["theta"] == 0.0
+          and "made the fit worse" in r2["damped"]["why"] and r2["stopped"] is None
+          and bool(design2) and all(d["effects"] == "size_std=0.15" for d in design2)
+          and all(float(d["static_friction"]) == a2["static_friction"] for d in design2),
+          "loop rounds: round 1's runs fit worse, so round 2 goes half as far from the root",
+          {"added": r2["added"], "damped": r2["damped"], "stopped": r2["stopped"]})
+    check(s["outcome"] == "repair rejected" and s["added"] is None and s["kept_round"] is None
+          and "Repair rejected" in s["verdict"] and "chi2 9, 7 against 5" in s["verdict"],
+          "loop rounds: when the damped step fits worse too, the repair is rejected",
+          {k: s[k] for k in ("outcome", "added", "kept_round", "verdict")})
+    check(bool(rows) and all(r["after_mean"] == r["before_mean"] for r in rows),
+          "loop rounds: after a rejected repair, the model after is the model before",
+          [(r["before_mean"], r["after_mean"]) for r in rows])
+else:
+    check(s["outcome"] == "effect chosen" and s["kept_round"] == 2
+          and abs((s["added"] or {}).get("theta", 0) - 0.15) < 1e-12
+          and [r["kept"] for r in s["rounds"]] == [False, True],
+          "loop rounds: a damped step that fits better is kept, the rejected one before it is not",
+          {k: s[k] for k in ("outcome", "kept_round", "added")} | {"kept": [r["kept"] for r in s["rounds"]]})
+    check(bool(rows) and all(abs(float(r["after_mean"]) - 26.0) < 1e-9 for r in rows
+                             if r["observable"] == "angle"),
+          "loop rounds: the model after is the damped round's runs",
+          [(r["observable"], r["after_mean"]) for r in rows])
 sys.exit(1 if failed else 0)
 PY
-); rc=$?
-echo "$checks"
-if [ $rc -ne 0 ]; then
-  FAILED=$((FAILED + 1))
-  # run_all.sh counts FAIL lines: a check script that crashed printed none.
-  grep -q '^FAIL' <<<"$checks" \
-    || fail "loop rounds checks" "the check script failed: $(tail -2 <<<"$checks")"
-fi
+}
+for scenario in worse better; do
+  write_inputs "$([ $scenario = worse ] && echo 7.0 || echo 4.0)"
+  out=$(run_rounds); rc=$?
+  if [ $rc -ne 0 ] || [ ! -s "$LOOP/summary.json" ]; then
+    fail "loop rounds ran ($scenario)" "rc=$rc: $(tail -5 <<<"$out")"; continue
+  fi
+  checks=$(check_rounds $scenario); rc=$?
+  echo "$checks"
+  if [ $rc -ne 0 ]; then
+    FAILED=$((FAILED + 1))
+    # run_all.sh counts FAIL lines: a check script that crashed printed none.
+    grep -q '^FAIL' <<<"$checks" \
+      || fail "loop rounds checks ($scenario)" "the check script failed: $(tail -2 <<<"$checks")"
+  fi
+done
 finish

@@ -117,17 +117,17 @@ def round_discrepancy_file(k):
 
 def recalibrate_inputs(wildcards):
     """Round 1 starts from the loop's discrepancy at the root; round k from the discrepancy of
-    round k - 1's runs."""
+    round k - 1's runs, judged against the runs of every round before (which one is its anchor:
+    recalibration_chain.py)."""
     k = int(wildcards.round)
-    if k == 1:
-        return {"root": f"{LOOP}/root.json", "discrepancy": f"{LOOP}/discrepancy.json"}
-    return {"root": f"{LOOP}/root.json", "discrepancy": round_discrepancy_file(k),
-            "previous": f"{LOOP}/round{k - 1}/recalibration.json",
-            "before": round_discrepancy_file(k - 1)}
+    return {"root": f"{LOOP}/root.json",
+            "discrepancies": [round_discrepancy_file(j) for j in range(1, k + 1)],
+            "recalibrations": [f"{LOOP}/round{j}/recalibration.json" for j in range(1, k)]}
 
 
-# Round k: the chosen effect added (round 1) or its strength and mu_s, mu_r moved by one more
-# Gauss-Newton step from round k - 1's runs; the runs that check it follow (stage "after").
+# Round k: the chosen effect added (round 1), or its strength and mu_s, mu_r moved by one more
+# Gauss-Newton step from round k - 1's runs, or, when those fitted worse than their anchor's,
+# half of that step from the anchor; the runs that check it follow (stage "after").
 checkpoint recalibrate:
     input:
         unpack(recalibrate_inputs),

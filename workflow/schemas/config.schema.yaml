@@ -72,7 +72,7 @@ properties:
               description: "common-seed pairs per container; at most verify.replicates"}
       after_replicates: {type: integer, minimum: 2, maximum: 100}
       rounds: {type: integer, minimum: 1, maximum: 10,
-               description: "recalibration rounds at most: round 1 adds the effect, each later one is a Gauss-Newton step from the runs of the one before"}
+               description: "recalibration rounds at most: round 1 adds the effect, each later one is a Gauss-Newton step from the runs of the one before, or half of the last step from the last kept point when those runs fitted worse"}
       steps:
         type: object
         additionalProperties: false

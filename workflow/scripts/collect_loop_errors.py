@@ -16,6 +16,7 @@ import sys
 
 sys.path.insert(0, snakemake.scriptdir)
 from provenance import Job, atomic_output, write_json  # noqa: E402
+from recalibration_chain import anchors, last_kept  # noqa: E402
 
 job = Job(snakemake)
 p, i = snakemake.params, snakemake.input
@@ -49,19 +50,16 @@ for path in i.recalibrations:
         recalibrations.append(json.load(f))
 # chi2[0]: the verification at the root; chi2[k]: round k's runs. Round k is kept when its runs
 # fit better than those of the last kept model (Gauss-Newton with the step accepted only when
-# the objective falls); the model after the loop is the last one kept.
+# the objective falls, a rejected one retried at half its length); the model after the loop is
+# the last one kept.
 chi2, gate = [], None
 for path in i.discrepancies:
     with open(path) as f:
         chi = json.load(f)["chi_square"]
     chi2.append(chi["at_root"]["value"])
     gate = chi["after_refit"] if gate is None else gate  # the test at the root decided the loop
-kept, best = None, chi2[0]
-for k in range(1, len(round_tables) + 1):
-    if chi2[k] < best:
-        kept, best = k, chi2[k]
-    else:
-        break
+chain = anchors(chi2[:len(round_tables) + 1])
+kept = last_kept(chi2[:len(round_tables) + 1])
 final = kept
 rejected = bool(round_tables) and kept is None
 after = round_tables[kept - 1] if kept else before
@@ -120,8 +118,9 @@ outcome, verdict, added = rec["outcome"], rec["verdict"], rec["added"]
 if rejected:
     outcome, added = "repair rejected", None
     verdict += (f" Repair rejected: the runs with '{rec['chosen']}' added fit the measured data "
-                f"no better than the model without it (chi2 {chi2[1]:.3g} against "
-                f"{chi2[0]:.3g}); the model is left unchanged.")
+                f"no better than the model without it (chi2 "
+                + ", ".join(f"{c:.3g}" for c in chi2[1:len(round_tables) + 1])
+                + f" against {chi2[0]:.3g}); the model is left unchanged.")
 summary = {"outcome": outcome, "verdict": verdict, "chosen": rec["chosen"],
            "added": added, "clamped": rec["clamped"], "root": rec["root"],
            "held_out": [f"{r['container']}/{r['observable']}" for r in rows if r["role"] == "held-out"],
@@ -131,8 +130,9 @@ for r, table in zip(recalibrations, round_tables + [None]):
     k = r["round"]
     entry = {"round": k, "start": r["start"], "added": r["added"],
              "clamped": r["clamped"], "stopped": r["stopped"], "residual_here": r["residual_here"],
+             "damped": r.get("damped"),
              "chi_square_of_runs": chi2[k] if table is not None else None,
-             "kept": kept is not None and k <= kept}
+             "kept": table is not None and chain[k - 1][1]}
     if table is not None and r["added"]:
         entry["held_out_rms_normalised_error"] = nan_to_none(rms("after", "held-out",
                                                                  error_rows(table)))

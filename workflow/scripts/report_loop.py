@@ -103,19 +103,21 @@ def loop_section(discrepancy, before_after, summary, root_choice):
                         "theta": r["added"]["theta"]}) if r["added"] else "–",
                  fmt(r.get("chi_square_of_runs")), fmt(r.get("held_out_rms_normalised_error")),
                  "yes" if r.get("kept") else ("–" if r["added"] is None else "no"),
-                 html.escape(r["stopped"] or "")] for r in rounds]
+                 html.escape(r["stopped"] or (f"half a step: {r['damped']['why']}"
+                                              if r.get("damped") else ""))] for r in rounds]
         out.append("<h3>Recalibration rounds</h3>" + table(
             ["round", "from (μs, μr, θ)", "to (μs, μr, θ)", "χ² of its runs",
-             "held-out RMS error / sd", "kept", "stopped"], rows, left=0)
+             "held-out RMS error / sd", "kept", "damped or stopped"], rows, left=0)
             + f"<p class=note>χ² of the verification at the root: {fmt(s.get('chi_square_at_root'))}. "
               "Round 1 adds the effect; each later round is one more Gauss–Newton step from the "
               "runs of the round before, with the same sensitivities. A round is kept only when "
               "its runs fit the measured data better (lower χ², nothing refitted) than the last "
-              "model kept; the rounds stop at a step that made the fit worse or at a residual "
-              "within noise. The errors below are the last kept round's.</p>")
+              "model kept; a step that does not is tried again at half its length from that "
+              "model. The rounds stop at a kept residual within noise. The errors below are the "
+              "last kept round's.</p>")
     if s["outcome"] == "repair rejected":
-        out.append("<p class=bad><strong>Repair rejected</strong>: not even round 1's runs fit "
-                   "the measured data better than the model without the effect, so the model is "
+        out.append("<p class=bad><strong>Repair rejected</strong>: no round's runs fit the "
+                   "measured data better than the model without the effect, so the model is "
                    "left as it was and the errors after are the errors before.</p>")
     rows = [[r["container"], r["observable"], r["role"],
              f"{fmt(r['measured_mean'], 4)} ± {fmt(r['measured_sd'], 4)}",

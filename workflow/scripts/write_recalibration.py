@@ -7,10 +7,12 @@ follow, and the report says why.
 
 Round k >= 2 is one more Gauss-Newton step from round k - 1's runs, with the same
 sensitivities: the linear refit is only a step, and a granular flow's response to mu_s is not
-linear over the distance the first step may have to go. The rounds stop early, adding nothing,
-when round k - 1's step made the fit worse (its runs' chi^2 against the measured data, nothing
-refitted, is no lower than that of the runs it started from), when round k - 1's residual is
-within noise as it stands, or when the effect is no longer identifiable there.
+linear over the distance the first step may have to go. When round k - 1's runs fit the
+measured data no better than those of its anchor (chi^2 as they stand, nothing refitted; the
+anchor is the last point kept, the root at first: recalibration_chain.py), its step is
+rejected and round k goes half as far from the same anchor instead, a damped step, halved
+again while rounds are left. The rounds stop early, adding nothing, when round k - 1's kept
+residual is within noise as it stands, or when the effect is no longer identifiable there.
 
 A value outside what the engine accepts (`repose effects`) is clamped to its bound, just inside
 an exclusive one, and so is a strength beyond the candidate's `limit` (loop.candidates): the
@@ -25,6 +27,7 @@ import sys
 sys.path.insert(0, snakemake.scriptdir)
 from loop_points import LOOP_FIELDS, after_points  # noqa: E402
 from provenance import Job, atomic_output, write_json  # noqa: E402
+from recalibration_chain import anchors  # noqa: E402
 
 
 
@@ -47,48 +50,60 @@ def theta_bounds(engine, name):
 
 
 
-def chi_square_of(path):
-    """chi^2 of a set of runs against the measured data as they stand (nothing refitted)."""
+def load(path):
     with open(path) as f:
-        return json.load(f)["chi_square"]["at_root"]["value"]
-
-
-def worse(discrepancy, before_path):
-    return discrepancy["chi_square"]["at_root"]["value"] >= chi_square_of(before_path)
+        return json.load(f)
 
 
 job = Job(snakemake)
 p, i = snakemake.params, snakemake.input
 k = int(snakemake.wildcards.round)
-with open(i.root) as f:
-    root = json.load(f)
-with open(i.discrepancy) as f:
-    d = json.load(f)
+root = load(i.root)
+# discrepancies[j]: of the runs of round j (0: the verification at the root); the last one is
+# of round k - 1's runs, and its decision gives this round's step.
+discrepancies = [load(path) for path in i.discrepancies]
+recalibrations = [load(path) for path in i.recalibrations]  # rounds 1 .. k - 1
+d = discrepancies[-1]
 decision = d["decision"]
-previous = None
+chi2 = [x["chi_square"]["at_root"]["value"] for x in discrepancies]
+previous = recalibrations[-1] if recalibrations else None
+root_point = {"x1": root["x1"], "x2": root["x2"],
+              "effect": previous["added"]["effect"] if previous else decision["chosen"],
+              "theta": 0.0}
+
+
+def point_of(j):
+    """Round j's point (0: the root, without the effect)."""
+    if j == 0:
+        return root_point
+    a = recalibrations[j - 1]["added"]
+    return {"x1": a["static_friction"], "x2": a["rolling_friction"], "effect": a["effect"],
+            "theta": a["theta"]}
+
+
 if k > 1:
-    with open(i.previous) as f:
-        previous = json.load(f)
-    start = {"x1": previous["added"]["static_friction"],
-             "x2": previous["added"]["rolling_friction"],
-             "effect": previous["added"]["effect"], "theta": previous["added"]["theta"]}
+    anchor_round, kept = anchors(chi2)[-1]  # round k - 1's step, judged against its anchor
+    start = point_of(k - 1) if kept else point_of(anchor_round)  # a damped step: from the anchor
 else:
-    start = {"x1": root["x1"], "x2": root["x2"], "effect": decision["chosen"], "theta": 0.0}
+    anchor_round, kept, start = 0, True, root_point
+anchor = {"round": k - 1 if k > 1 and kept else anchor_round,
+          "chi_square": chi2[k - 1] if k > 1 and kept else chi2[anchor_round]}
 rec = {"round": k, "rounds": p.rounds,
        "outcome": previous["outcome"] if previous else decision["outcome"],
        "verdict": previous["verdict"] if previous else decision["verdict"],
        "chosen": start["effect"],
        "root": {"group": root["group"], "x1": root["x1"], "x2": root["x2"]},
-       "start": start, "residual_here": decision["verdict"], "added": None, "clamped": [],
-       "stopped": None}
+       "start": start, "anchor": anchor, "damped": None, "residual_here": decision["verdict"],
+       "added": None, "clamped": [], "stopped": None}
 cand = next((c for c in d["candidates"] if c["parameter"] == start["effect"]), None) \
     if start["effect"] else None
 if k == 1 and not decision["chosen"]:
     rec["stopped"] = "nothing chosen"
-elif k > 1 and worse(d, i.before):
-    rec["stopped"] = (f"round {k - 1}'s step made the fit worse: chi2 of its runs "
-                      f"{d['chi_square']['at_root']['value']:.3g} against "
-                      f"{chi_square_of(i.before):.3g} of the runs it started from")
+elif not kept:
+    against = f"round {anchor_round}'s" if anchor_round else "the verification's at the root"
+    rec["damped"] = {"from_round": anchor_round,
+                     "why": f"round {k - 1}'s step made the fit worse: chi2 of its runs "
+                            f"{chi2[k - 1]:.3g} against {chi2[anchor_round]:.3g}, {against}"}
 elif k > 1 and (d["chi_square"]["at_root"]["p"] or 0.0) >= d["inputs"]["alpha"]:
     at = d["chi_square"]["at_root"]
     rec["stopped"] = (f"round {k - 1}'s residual is within noise as it stands: chi2 = "
@@ -96,12 +111,23 @@ elif k > 1 and (d["chi_square"]["at_root"]["p"] or 0.0) >= d["inputs"]["alpha"]:
 elif cand is None or not cand.get("augmented"):
     rec["stopped"] = f"'{start['effect']}' is not identifiable at round {k - 1}'s point"
 points = []
-if rec["stopped"] is None:
+if rec["damped"]:
+    # Half of round k - 1's step, from the anchor; the strength's error stays round k - 1's.
+    name, here, there = start["effect"], start, point_of(k - 1)
+    x1, x2 = (here["x1"] + there["x1"]) / 2, (here["x2"] + there["x2"]) / 2
+    # A switch is not halved: it stays as round k - 1 had it, and mu_s, mu_r go halfway.
+    theta = there["theta"] if name == "rolling_model_epsd" else (here["theta"] + there["theta"]) / 2
+    se = previous["added"]
+    change = {"static_friction": {"change_se": se["static_friction_se"]},
+              "rolling_friction": {"change_se": se["rolling_friction_se"]},
+              name: {"change_se": se["theta_se"]}}
+elif rec["stopped"] is None:
     change = {q["parameter"]: q for q in cand["augmented"]["parameters"]}
     name = start["effect"]
     x1 = start["x1"] + change["static_friction"]["change"]
     x2 = start["x2"] + change["rolling_friction"]["change"]
     theta = start["theta"] + change[name]["change"]
+if rec["stopped"] is None:
     if name == "rolling_model_epsd":
         theta = 1.0 if theta >= 0.5 else 0.0  # a switch: on or off
     lo, hi = theta_bounds(p.engine, name)
@@ -128,5 +154,6 @@ with atomic_output(snakemake.output.design) as f:
     w = csv.DictWriter(f, fieldnames=LOOP_FIELDS, lineterminator="\n")
     w.writeheader()
     w.writerows(points)
-job.log(f"round {k}: {rec['stopped'] or 'moved'}; {decision['verdict']}; {len(points)} runs")
+how = rec["stopped"] or (f"{rec['damped']['why']}: half the step" if rec["damped"] else "moved")
+job.log(f"round {k}: {how}; {decision['verdict']}; {len(points)} runs")
 job.finish()

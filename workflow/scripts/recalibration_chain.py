@@ -1,0 +1,27 @@
+"""Which recalibration rounds are kept: the line search of the loop's damped Gauss-Newton
+method (docs/discrepancy.md, "Recalibrate, in rounds").
+
+chi2[0] is the chi^2 of the verification runs at the root against the measured data, nothing
+refitted; chi2[j] that of round j's runs. A round's step is kept when its runs fit better than
+those of its anchor, the last point kept before it (the root for round 1); a rejected step is
+retried at half the distance from the same anchor. Both the recalibration (where the next
+round goes) and the loop's errors (which model is the one after) read the chain from here.
+"""
+
+
+def anchors(chi2):
+    """[(anchor, kept), ...] for rounds j = 1 .. len(chi2) - 1: the round (0: the root) whose
+    runs round j's runs were judged against, and whether round j's step was kept."""
+    out, anchor = [], 0
+    for j in range(1, len(chi2)):
+        kept = chi2[j] < chi2[anchor]
+        out.append((anchor, kept))
+        if kept:
+            anchor = j
+    return out
+
+
+def last_kept(chi2):
+    """The round whose model the loop ends with: the last one kept; None when none was."""
+    kept = [j for j, (_, ok) in enumerate(anchors(chi2), start=1) if ok]
+    return kept[-1] if kept else None
