@@ -8,6 +8,7 @@
 # mu_r 0.05 -> 0.045 (0.04), size_std 0.15 (0.3). If round 2's runs fit worse too (chi^2 7),
 # the loop must report "repair rejected", add nothing, and give the model before as the model
 # after; if they fit better (chi^2 4), round 2 is the model after, and round 1 is not kept.
+# Raising loop.rounds to 3 then must add round 3 and leave rounds 1 and 2 as they are.
 source "$(dirname "$0")/lib.sh"
 scratch_setup
 printf 'results: %s/results\nloop:\n  rounds: 2\n' "$T" > "$T/rounds.yaml"
@@ -46,7 +47,7 @@ PY
 }
 run_rounds() {
   rm -f "$LOOP/summary.json" "$LOOP/before_after.csv"
-  "$SNAKEMAKE" "$LOOP/summary.json" --cores 1 --allowed-rules recalibrate loop_errors \
+  "$SNAKEMAKE" "$LOOP/summary.json" --cores 1 --allowed-rules recalibrate loop_rounds loop_errors \
     --configfile config/smoke.yaml config/loop_smoke.yaml "$WORK/test.yaml" "$T/rounds.yaml" 2>&1
 }
 check_rounds() {  # scenario: worse or better
@@ -123,4 +124,16 @@ for scenario in worse better; do
       || fail "loop rounds checks ($scenario)" "the check script failed: $(tail -2 <<<"$checks")"
   fi
 done
+# One more round allowed on the same folder: only round 3 is new (the others stay, runs and all).
+printf 'results: %s/results\nloop:\n  rounds: 3\n' "$T" > "$T/rounds.yaml"
+plan=$("$SNAKEMAKE" "$LOOP/summary.json" -n --cores 1 --allowed-rules recalibrate loop_rounds loop_errors \
+  --configfile config/smoke.yaml config/loop_smoke.yaml "$WORK/test.yaml" "$T/rounds.yaml" 2>&1)
+remade=$(awk '/^(checkpoint|rule) /{r=$2} /wildcards: round=/{if (r == "recalibrate:") print $2}' \
+  <<<"$plan" | sort | tr '\n' ' ')
+if [ "$remade" = "round=3 " ]; then
+  pass "loop rounds: raising loop.rounds adds the new round and remakes none before it"
+else
+  fail "loop rounds: raising loop.rounds adds the new round and remakes none before it" \
+    "recalibrate would run for: ${remade:-nothing} $(grep -m3 'reason:' <<<"$plan" | tr '\n' ' ')"
+fi
 finish

@@ -127,7 +127,9 @@ def recalibrate_inputs(wildcards):
 
 # Round k: the chosen effect added (round 1), or its strength and mu_s, mu_r moved by one more
 # Gauss-Newton step from round k - 1's runs, or, when those fitted worse than their anchor's,
-# half of that step from the anchor; the runs that check it follow (stage "after").
+# half of that step from the anchor; the runs that check it follow (stage "after"). loop.rounds
+# is not a param: round k does not depend on how many rounds may follow, and as a param it would
+# remake every round, and their runs, of a results folder whose rounds are raised.
 checkpoint recalibrate:
     input:
         unpack(recalibrate_inputs),
@@ -141,7 +143,6 @@ checkpoint recalibrate:
         variety=config["variety"],
         containers=CONTAINERS,
         replicates=config["loop"]["after_replicates"],
-        rounds=config["loop"]["rounds"],
         limits={c["effect"]: c["limit"] for c in config["loop"]["candidates"] if "limit" in c},
         engine=ENGINE,
         engine_sha256=ENGINE_SHA256,
@@ -221,9 +222,27 @@ def final_round_inputs(wildcards):
     }
 
 
+# loop.rounds as a file that loop_errors reads: see write_loop_rounds.py for why not a param.
+rule loop_rounds:
+    output:
+        rounds=f"{LOOP}/rounds.json",
+        rounds_m=m(f"{LOOP}/rounds.json"),
+    params:
+        rounds=config["loop"]["rounds"],
+    log:
+        f"{R}/logs/loop/rounds.log",
+    benchmark:
+        f"{R}/benchmarks/loop/rounds.tsv"
+    resources:
+        **res("loop_errors"),
+    script:
+        "../scripts/write_loop_rounds.py"
+
+
 rule loop_errors:
     input:
         unpack(final_round_inputs),
+        rounds_allowed=f"{LOOP}/rounds.json",
         measured=MEASURED,
         verify=f"{LOOP}/verify.csv",
     output:

@@ -44,6 +44,8 @@ def runs_table(path):
 
 before = runs_table(i.verify)
 round_tables = [runs_table(path) for path in i.round_runs]
+with open(i.rounds_allowed) as f:
+    rounds_allowed = json.load(f)["rounds"]
 recalibrations = []
 for path in i.recalibrations:
     with open(path) as f:
@@ -125,7 +127,7 @@ summary = {"outcome": outcome, "verdict": verdict, "chosen": rec["chosen"],
            "added": added, "clamped": rec["clamped"], "root": rec["root"],
            "held_out": [f"{r['container']}/{r['observable']}" for r in rows if r["role"] == "held-out"],
            "final_round": final, "kept_round": kept, "chi_square_at_root": chi2[0],
-           "chi_square_after_refit": gate, "rounds": []}
+           "chi_square_after_refit": gate, "rounds_allowed": rounds_allowed, "rounds": []}
 for r, table in zip(recalibrations, round_tables + [None]):
     k = r["round"]
     entry = {"round": k, "start": r["start"], "added": r["added"],

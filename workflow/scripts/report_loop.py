@@ -113,8 +113,10 @@ def loop_section(discrepancy, before_after, summary, root_choice):
               "runs of the round before, with the same sensitivities. A round is kept only when "
               "its runs fit the measured data better (lower χ², nothing refitted) than the last "
               "model kept; a step that does not is tried again at half its length from that "
-              "model. The rounds stop at a kept residual within noise. The errors below are the "
-              "last kept round's.</p>")
+              "model. The rounds stop at a kept residual within noise"
+            + (f", or after {s['rounds_allowed']} (<code>loop.rounds</code>)"
+               if s.get("rounds_allowed") else "")
+            + ". The errors below are the last kept round's.</p>")
     if s["outcome"] == "repair rejected":
         out.append("<p class=bad><strong>Repair rejected</strong>: no round's runs fit the "
                    "measured data better than the model without the effect, so the model is "

@@ -88,7 +88,7 @@ else:
     anchor_round, kept, start = 0, True, root_point
 anchor = {"round": k - 1 if k > 1 and kept else anchor_round,
           "chi_square": chi2[k - 1] if k > 1 and kept else chi2[anchor_round]}
-rec = {"round": k, "rounds": p.rounds,
+rec = {"round": k,
        "outcome": previous["outcome"] if previous else decision["outcome"],
        "verdict": previous["verdict"] if previous else decision["verdict"],
        "chosen": start["effect"],
