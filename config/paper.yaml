@@ -47,7 +47,7 @@ loop:
   # about the root; "surfaces", nonlinear on the fitted surfaces inside the design's range (a
   # root far from the best point then no longer overstates chi^2). Linear: "surfaces" was judged
   # on fresh draws by the study written down beforehand (config/synthetic_surfaces_study.yaml)
-  # and did not meet its first criterion (docs/discrepancy.md).
+  # and did not meet its first criterion (docs/loop-evidence.md).
   base_refit: linear
   steps:                # steps of the calibration parameters: the unit the sensitivities are
     static_friction: 0.1  # reported in, and for "runs" the finite-difference steps, large enough

@@ -11,7 +11,7 @@
 # round, at most 2) per case. First estimated at some 520 runs and 6 h of the 2-core development
 # machine; case a took 182 runs and 6.9 h of engine time (114 min per 100 runs with CI beside
 # it), so some 550 runs and 10 h for the three. Case a has run (the loop named aspect_scale,
-# fitted theta 0.300 +/- 0.017, held-out error ratio 0.073: docs/discrepancy.md); b and c are
+# fitted theta 0.300 +/- 0.017, held-out error ratio 0.073, under schema 1: docs/loop-evidence.md); b and c are
 # to come.
 synthetic:
   cases:

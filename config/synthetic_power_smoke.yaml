@@ -1,4 +1,4 @@
-# The loop's power at smoke scale, on fresh draws (docs/discrepancy.md, "Pre-registered: the
+# The loop's power at smoke scale, on fresh draws (docs/loop-evidence.md, "Pre-registered: the
 # power at smoke scale"): three draws of each of the default loop test's three cases
 # (config/synthetic_smoke.yaml: aspect_scale 0.3, size_std 0.25, none; all at mu_s 0.3, mu_r 0.05,
 # 4 measured replicates), each with its own measured noise, synthetic runs and design seeds (all

@@ -11,7 +11,7 @@
 #   2. at most one of the four null draws h-k is flagged (two or more: P = 0.014 at alpha 0.05);
 #   3. the four nulls' gate chi^2 (after refit, 6 dof each), pooled on 24 dof, has p >= 0.05.
 # Otherwise the default stays "linear" and the result is reported either way.
-# Run 2026-12-16 (docs/discrepancy.md): criterion 1 failed (a2's aspect_scale was not named, and
+# Run 2026-12-16 (docs/loop-evidence.md): criterion 1 failed (a2's aspect_scale was not named, and
 # would not have been by the linear refit either), 2 and 3 held (0 of 4 flagged; pooled 16.11 on
 # 24 dof, p = 0.884). The default stays "linear".
 loop:

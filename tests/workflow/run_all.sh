@@ -2,8 +2,8 @@
 # Runs the workflow tests in order (the smoke pipeline first feeds the later ones) and prints
 # "N passed, M failed" over all their PASS/FAIL lines. Exit 0 only if none failed.
 cd "$(dirname "$0")"
-# test_loop.sh (closing the loop on synthetic data) is not in the list yet: its fresh-clone run
-# passes cases a and b, but the null case c gives a false positive (docs/discrepancy.md).
+# test_loop.sh (closing the loop on synthetic data) is not in the list: it passes, but takes
+# about 75 min of the 2-core machine, more than CI should (docs/discrepancy.md, "Status").
 TESTS=(test_config_rejection.sh test_smoke_pipeline.sh test_engine_rebuild.sh test_report_chromium.sh test_audit.sh test_synthetic_proof.sh test_loop_rounds.sh)
 log=$(mktemp)
 for t in "${TESTS[@]}"; do
