@@ -3,6 +3,7 @@
 # data of every case of a synthetic config, calibrates each case as a variety (the loop
 # included), then judges them against their sealed answers (rule synthetic_proof).
 #   bash scripts/prove-loop.sh [--config FILE]... [--cores N] [-- SNAKEMAKE ARGS...]
+#   bash scripts/prove-loop.sh [--config FILE]... --status   (how far it has got; runs nothing)
 # The config files are merged in order over config/paper.yaml; the default is
 # config/synthetic_paper.yaml (the full scale: some 550 runs, some 10 h of a 2-core machine). A
 # second call carries on where the first stopped. The verdicts land in
@@ -14,13 +15,15 @@ cd "$(dirname "$0")/.."
 CONFIGS=()
 CORES=$(nproc)
 EXTRA=()
+STATUS=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --config|--cores) [ $# -ge 2 ] || { echo "prove-loop.sh: $1 needs a value" >&2; exit 2; } ;;&
     --config) CONFIGS+=("$2"); shift 2 ;;
     --cores) CORES=$2; shift 2 ;;
+    --status) STATUS=1; shift ;;
     --) shift; EXTRA=("$@"); break ;;
-    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
     *) echo "prove-loop.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -29,7 +32,7 @@ for f in "${CONFIGS[@]}"; do
   [ -f "$f" ] || { echo "prove-loop.sh: no config file '$f'" >&2; exit 2; }
 done
 # The cases and the results folder, as Snakemake will merge the files (mappings key by key).
-read -r RESULTS CASES < <(/usr/bin/python3 -c "import sys, yaml
+read -r RESULTS DESIGN_RUNS CASES < <(/usr/bin/python3 -c "import sys, yaml
 def merge(a, b):
     for k, v in b.items():
         a[k] = merge(a.get(k, {}), v) if isinstance(v, dict) and isinstance(a.get(k), dict) else v
@@ -37,9 +40,40 @@ def merge(a, b):
 c = {}
 for f in ['config/paper.yaml'] + sys.argv[1:]:
     merge(c, yaml.safe_load(open(f)) or {})
-print(c['results'], ' '.join(x['name'] for x in c.get('synthetic', {}).get('cases', [])))" \
+d = c['design']
+print(c['results'], len(d['static_friction']) * len(d['rolling_friction']) * d['replicates']
+      * len(d['containers']), ' '.join(x['name'] for x in c.get('synthetic', {}).get('cases', [])))" \
   "${CONFIGS[@]}")
 [ -n "${CASES:-}" ] || { echo "prove-loop.sh: ${CONFIGS[*]}: no synthetic.cases" >&2; exit 2; }
+if [ $STATUS -eq 1 ]; then  # what is on disk, case by case: runs made, the loop's outcome
+  /usr/bin/python3 - "$RESULTS" "$DESIGN_RUNS" "$CASES" <<'PY'
+import glob, json, os, sys
+results, design_runs, cases = sys.argv[1], sys.argv[2], sys.argv[3].split()
+def runs(pattern):
+    return len(glob.glob(os.path.join(results, pattern, "result.h5")))
+proof = os.path.join(results, "synthetic", "proof.json")
+for case in cases:
+    made = os.path.exists(os.path.join(results, "synthetic", "answers", f"{case}.json"))
+    line = [f"{case}: data {'made' if made else 'not made yet'} "
+            f"({runs(f'*/synthetic/{case}-*')} runs)",
+            f"design runs {runs(f'{case}/runs/*')} of {design_runs}", f"verification runs {runs(f'{case}/verify/*')}",
+            f"loop runs {runs(f'{case}/loop/*')} + {runs(f'{case}/after/*')} after"]
+    summary = os.path.join(results, case, "loop", "summary.json")
+    if os.path.exists(summary):
+        s = json.load(open(summary))
+        h = s.get("held_out_rms_normalised_error") or {}
+        line.append(f"loop done: {s['outcome']}, held-out RMS error/sd "
+                    + " -> ".join(f"{h[k]:.3g}" for k in ("before", "after") if h.get(k) is not None))
+    else:
+        line.append("loop not done")
+    print("; ".join(line))
+if os.path.exists(proof):
+    print(f"proof: {'PASS' if json.load(open(proof)).get('pass') else 'FAIL'} ({proof})")
+else:
+    print(f"proof: not judged yet ({proof})")
+PY
+  exit 0
+fi
 bash scripts/reproduce.sh --build-only --cores "$CORES"
 BUILD=${REPOSE_BUILD_DIR:-build}
 # A run killed with the session leaves Snakemake's lock behind; with no Snakemake working in
