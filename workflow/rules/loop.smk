@@ -234,7 +234,7 @@ rule loop_rounds:
     benchmark:
         f"{R}/benchmarks/loop/rounds.tsv"
     resources:
-        **res("loop_errors"),
+        **res("loop_rounds"),
     script:
         "../scripts/write_loop_rounds.py"
 
