@@ -51,6 +51,12 @@ import glob, json, os, sys
 results, design_runs, cases = sys.argv[1], sys.argv[2], sys.argv[3].split()
 def runs(pattern):
     return len(glob.glob(os.path.join(results, pattern, "result.h5")))
+def load(path):
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except (OSError, ValueError) as e:
+        sys.exit(f"prove-loop.sh --status: {path}: not readable JSON ({e})")
 proof = os.path.join(results, "synthetic", "proof.json")
 for case in cases:
     made = os.path.exists(os.path.join(results, "synthetic", "answers", f"{case}.json"))
@@ -60,7 +66,7 @@ for case in cases:
             f"loop runs {runs(f'{case}/loop/*')} + {runs(f'{case}/after/*')} after"]
     summary = os.path.join(results, case, "loop", "summary.json")
     if os.path.exists(summary):
-        s = json.load(open(summary))
+        s = load(summary)
         h = s.get("held_out_rms_normalised_error") or {}
         line.append(f"loop done: {s['outcome']}, held-out RMS error/sd "
                     + " -> ".join(f"{h[k]:.3g}" for k in ("before", "after") if h.get(k) is not None))
@@ -68,7 +74,7 @@ for case in cases:
         line.append("loop not done")
     print("; ".join(line))
 if os.path.exists(proof):
-    print(f"proof: {'PASS' if json.load(open(proof)).get('pass') else 'FAIL'} ({proof})")
+    print(f"proof: {'PASS' if load(proof).get('pass') else 'FAIL'} ({proof})")
 else:
     print(f"proof: not judged yet ({proof})")
 PY
