@@ -27,7 +27,8 @@ done
 bash scripts/install-deps.sh
 BUILD=${REPOSE_BUILD_DIR:-build}
 cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release > "$BUILD.configure.log" 2>&1 || { cat "$BUILD.configure.log"; exit 1; }
-cmake --build "$BUILD" -j"$CORES"
+# The engine alone: the unit tests (42 of the 115 files) are scripts/run-tests.sh's to build.
+cmake --build "$BUILD" -j"$CORES" --target repose
 [ "$BUILD_ONLY" -eq 1 ] && exit 0
 PROOF=()
 if [ "$WITH_PROOF" -eq 1 ]; then
