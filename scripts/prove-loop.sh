@@ -2,28 +2,33 @@
 # The proof of the loop on synthetic data (docs/discrepancy.md), end to end: makes the measured
 # data of every case of a synthetic config, calibrates each case as a variety (the loop
 # included), then judges them against their sealed answers (rule synthetic_proof).
-#   bash scripts/prove-loop.sh [--config FILE]... [--cores N] [-- SNAKEMAKE ARGS...]
-#   bash scripts/prove-loop.sh [--config FILE]... --status   (how far it has got; runs nothing)
+#   bash scripts/prove-loop.sh [--config FILE]... [--case NAME]... [--cores N] [-- SNAKEMAKE ARGS...]
+#   bash scripts/prove-loop.sh [--config FILE]... [--case NAME]... --status   (how far; runs nothing)
 # The config files are merged in order over config/paper.yaml; the default is
 # config/synthetic_paper.yaml (the full scale: some 550 runs, some 10 h of a 2-core machine). A
 # second call carries on where the first stopped. The verdicts land in
 # <results>/synthetic/proof.html and proof.json. A rebuilt engine with the same simulation digest
 # (docs/workflow.md) keeps every run made so far; a run killed midway leaves a lock that the next
-# call lifts.
+# call lifts. --case keeps only the named cases of the configs: their data, calibrations and a
+# proof.json that judges them alone. The cases share no run (seeds are functions of the names),
+# so a case made alone is the same as in the whole, and a proof too long for one sitting can be
+# made a case at a time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 CONFIGS=()
 CORES=$(nproc)
 EXTRA=()
 STATUS=0
+ONLY=()
 while [ $# -gt 0 ]; do
   case "$1" in
-    --config|--cores) [ $# -ge 2 ] || { echo "prove-loop.sh: $1 needs a value" >&2; exit 2; } ;;&
+    --config|--cores|--case) [ $# -ge 2 ] || { echo "prove-loop.sh: $1 needs a value" >&2; exit 2; } ;;&
     --config) CONFIGS+=("$2"); shift 2 ;;
     --cores) CORES=$2; shift 2 ;;
+    --case) ONLY+=("$2"); shift 2 ;;
     --status) STATUS=1; shift ;;
     --) shift; EXTRA=("$@"); break ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     *) echo "prove-loop.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -32,18 +37,36 @@ for f in "${CONFIGS[@]}"; do
   [ -f "$f" ] || { echo "prove-loop.sh: no config file '$f'" >&2; exit 2; }
 done
 # The cases and the results folder, as Snakemake will merge the files (mappings key by key).
+# With --case, the kept cases are written to a config of their own, merged last.
+OVERLAY=
+if [ ${#ONLY[@]} -gt 0 ]; then
+  OVERLAY=$(mktemp --suffix=.yaml)
+  trap 'rm -f "$OVERLAY"' EXIT
+fi
 read -r RESULTS DESIGN_RUNS CASES < <(/usr/bin/python3 -c "import sys, yaml
 def merge(a, b):
     for k, v in b.items():
         a[k] = merge(a.get(k, {}), v) if isinstance(v, dict) and isinstance(a.get(k), dict) else v
     return a
+overlay, only, files = sys.argv[1], sys.argv[2].split(), sys.argv[3:]
 c = {}
-for f in ['config/paper.yaml'] + sys.argv[1:]:
+for f in ['config/paper.yaml'] + files:
     merge(c, yaml.safe_load(open(f)) or {})
+cases = c.get('synthetic', {}).get('cases', [])
+if only:
+    names = [x['name'] for x in cases]
+    for n in only:
+        if n not in names:
+            sys.exit(f'prove-loop.sh: --case {n}: no such case in synthetic.cases of {\" \".join(files)}'
+                     f' (there: {\" \".join(names) or \"none\"})')
+    cases = [x for x in cases if x['name'] in only]
+    with open(overlay, 'w') as out:
+        yaml.safe_dump({'synthetic': {'cases': cases}}, out)
 d = c['design']
 print(c['results'], len(d['static_friction']) * len(d['rolling_friction']) * d['replicates']
-      * len(d['containers']), ' '.join(x['name'] for x in c.get('synthetic', {}).get('cases', [])))" \
-  "${CONFIGS[@]}")
+      * len(d['containers']), ' '.join(x['name'] for x in cases))" \
+  "$OVERLAY" "${ONLY[*]:-}" "${CONFIGS[@]}") || exit 2
+[ -z "$OVERLAY" ] || CONFIGS+=("$OVERLAY")
 [ -n "${CASES:-}" ] || { echo "prove-loop.sh: ${CONFIGS[*]}: no synthetic.cases" >&2; exit 2; }
 if [ $STATUS -eq 1 ]; then  # what is on disk, case by case: runs made, the loop's outcome
   /usr/bin/python3 - "$RESULTS" "$DESIGN_RUNS" "$CASES" <<'PY'

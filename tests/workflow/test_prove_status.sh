@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # scripts/prove-loop.sh --status on a made-up results folder, in a second: for each case it must
 # count what is on disk (synthetic, design, verification, loop and after-runs), give the loop's
-# outcome where it has run, and the proof's verdict; and it must run nothing.
+# outcome where it has run, and the proof's verdict; and it must run nothing. --case keeps only
+# the named cases and refuses one the configs lack.
 source "$(dirname "$0")/lib.sh"
 scratch_setup
 RES=$T/results
@@ -40,6 +41,21 @@ if grep -qxF "proof: PASS ($RES/synthetic/proof.json)" <<<"$out" && ! grep -q '^
   pass "prove-loop --status gives the proof's verdict and runs nothing"
 else
   fail "prove-loop --status gives the proof's verdict and runs nothing" "$out"
+fi
+out=$(bash scripts/prove-loop.sh --status --config config/smoke.yaml --config config/loop_smoke.yaml \
+  --config config/synthetic_smoke.yaml --config "$T/status.yaml" --case tiny_synthetic_y 2>&1); rc=$?
+if [ $rc -eq 0 ] && grep -qxF "$want_y" <<<"$out" && ! grep -q '^tiny_synthetic_x' <<<"$out"; then
+  pass "prove-loop --case keeps only the named case"
+else
+  fail "prove-loop --case keeps only the named case" "rc=$rc: $out"
+fi
+out=$(bash scripts/prove-loop.sh --status --config config/smoke.yaml --config config/loop_smoke.yaml \
+  --config config/synthetic_smoke.yaml --config "$T/status.yaml" --case tiny_synthetic_z 2>&1); rc=$?
+if [ $rc -eq 2 ] && grep -qF -- "--case tiny_synthetic_z: no such case" <<<"$out" \
+  && grep -qF "$T/status.yaml" <<<"$out"; then
+  pass "prove-loop --case refuses a case the configs lack, naming it and the files"
+else
+  fail "prove-loop --case refuses a case the configs lack, naming it and the files" "rc=$rc: $out"
 fi
 out=$(bash scripts/prove-loop.sh --status --bogus 2>&1); rc=$?
 if [ $rc -eq 2 ] && grep -q "unknown argument '--bogus'" <<<"$out"; then
