@@ -62,6 +62,20 @@ prove() {
   "$SNAKEMAKE" synthetic_proof --cores 1 --allowed-rules synthetic_proof \
     --configfile config/smoke.yaml config/synthetic_smoke.yaml "$WORK/test.yaml" "$T/proof.yaml" 2>&1
 }
+# The interval itself, on the counts a power study of three draws per effect can give and on
+# 5 of 10 (0.18709 to 0.81291, the tabulated value): 3 of 3 is 0.025^(1/3) = 0.2924 to 1, 0 of 3
+# its mirror, 2 of 3 from 0.0943 to 0.975^(1/3) = 0.9916. A count beyond its draws is refused.
+cp=$(cd workflow/scripts && /usr/bin/python3 -c "
+from proof_statistics import clopper_pearson as cp
+print(' '.join('%d/%d:%.4f-%.4f' % ((k, n) + cp(k, n)) for k, n in [(0, 3), (2, 3), (3, 3), (5, 10)]))
+try:
+    cp(4, 3)
+except ValueError as e:
+    print(e)" 2>&1)
+[ "$cp" = "0/3:0.0000-0.7076 2/3:0.0943-0.9916 3/3:0.2924-1.0000 5/10:0.1871-0.8129
+clopper_pearson: need 0 <= k <= n and n >= 1, got k=4, n=3" ] \
+  && pass "Clopper-Pearson intervals: 0, 2, 3 of 3 and 5 of 10 as tabulated; 4 of 3 refused" \
+  || fail "Clopper-Pearson intervals" "$cp"
 write_summaries "$T/results" first
 out=$(prove); rc=$?
 if [ $rc -ne 0 ] || [ ! -s "$SYN/proof.json" ]; then
@@ -87,6 +101,18 @@ if [ "$rate" = "2 ['tiny_synthetic_c'] 0.0975 True 22.83 11 0.018676 2 False" ];
 else
   fail "synthetic_proof null draws" "$rate"
 fi
+# Per effect, the draws passed and the exact 95 % interval of the rate: a passes its one draw
+# (0.025 to 1, since 0.025 = q^1), b fails its one (0 to 0.975); a normal approximation would
+# give 1 to 1 and 0 to 0.
+rates=$(/usr/bin/python3 -c "
+import json, sys
+e = json.load(open(sys.argv[1]))['effects']
+print(' '.join(f\"{k}={v['pass']}/{v['draws']}:{v['rate_interval_95'][0]:.4f}-{v['rate_interval_95'][1]:.4f}\"
+               for k, v in sorted(e.items())))" "$SYN/proof.json" 2>&1)
+[ "$rates" = "aspect_scale=1/1:0.0250-1.0000 size_std=0/1:0.0000-0.9750" ] \
+  && grep -q "aspect_scale: 1 of 1 draw pass (95 % Clopper–Pearson interval of the rate 0.025 to 1.000)" "$SYN/proof.html" \
+  && pass "synthetic_proof: per effect the draws passed and the Clopper-Pearson interval (1 of 1: 0.025 to 1; 0 of 1: 0 to 0.975), on the page too" \
+  || fail "synthetic_proof rates" "$rates"
 FAILS="The proof fails: 1 of 2 hidden effects named and repaired; the null arm (2 draws) fails"
 # The page is the report's section: the same headline, pooled chi^2 and figure, plus the verdicts.
 [ -s "$SYN/proof.html" ] && [ -s "$SYN/proof.png" ] && grep -q "FAIL" "$SYN/proof.html" \

@@ -53,6 +53,19 @@ def _null_sentence(n):
     return f"<p>{out}</p>"
 
 
+def _rate_sentence(effects):
+    """Per hidden effect, its draws passed with the exact interval of the rate (proof.json's
+    "effects"; a proof from before it was recorded has none)."""
+    if not effects:
+        return ""
+    parts = [f"{html.escape(name)}: {e['pass']} of {e['draws']} draw{'s' if e['draws'] > 1 else ''} "
+             f"pass (95 % Clopper–Pearson interval of the rate {e['rate_interval_95'][0]:.3f} to "
+             f"{e['rate_interval_95'][1]:.3f})" for name, e in sorted(effects.items())]
+    return ("<p>How often the loop names and repairs each hidden effect: " + "; ".join(parts)
+            + ". With a few draws the interval is wide: one draw shows that the loop can, not how "
+            "often it does.</p>")
+
+
 def synthetic_section(proof, proof_path=None, figure_path=None, proof_sha256=None):
     """HTML of the section; ``proof`` is proof.json's content, or None when none was given."""
     if proof is None:
@@ -77,6 +90,7 @@ def synthetic_section(proof, proof_path=None, figure_path=None, proof_sha256=Non
     out.append(table(["case", "hidden effect (θ)", "true (μs, μr)", "outcome", "chosen",
                       "fitted θ", "held-out RMS error / sd", "checks"],
                      [_case_row(c) for c in cases], left=5))
+    out.append(_rate_sentence(proof.get("effects")))
     out.append(_null_sentence(proof.get("null_draws")))
     if figure_path:
         with open(figure_path, "rb") as f:

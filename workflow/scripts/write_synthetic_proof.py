@@ -21,11 +21,11 @@ the refit's linearisation), even where each draw passes. The null arm passes whe
 so; with a single null draw that is just its own gate."""
 import html
 import json
-import math
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
 from figure_style import plt, save  # noqa: E402
+from proof_statistics import binomial_tail, chi_square_upper_tail, clopper_pearson  # noqa: E402
 from provenance import Job, atomic_output, write_json  # noqa: E402
 from report_synthetic import synthetic_section  # noqa: E402
 
@@ -65,24 +65,6 @@ for answer_path, summary_path in zip(snakemake.input.answers, snakemake.input.su
                   "checks": checks, "pass": all(c["pass"] for c in checks)})
 
 
-def binomial_tail(k, n, q):
-    """P(X >= k) for X ~ Binomial(n, q)."""
-    return sum(math.comb(n, j) * q ** j * (1 - q) ** (n - j) for j in range(k, n + 1))
-
-
-def chi_square_upper_tail(x, k):
-    """P(X > x) for X ~ chi-square(k), k a positive integer: the closed forms in Poisson terms
-    (even k) and with erfc (odd k), so that no package beyond the standard library is needed."""
-    h = x / 2
-    if h <= 0:
-        return 1.0
-    if k % 2 == 0:
-        return sum(math.exp(i * math.log(h) - h - math.lgamma(i + 1)) for i in range(k // 2))
-    odd_terms = range(1, (k + 1) // 2)
-    return math.erfc(math.sqrt(h)) + sum(
-        math.exp((i - 0.5) * math.log(h) - h - math.lgamma(i + 0.5)) for i in odd_terms)
-
-
 nulls = [c for c in cases if c["hidden"]["effect"] == "none"]
 flagged = [c["case"] for c in nulls if c["outcome"] != "residual within noise" or c["added"]]
 tail = binomial_tail(len(flagged), len(nulls), alpha)
@@ -108,8 +90,17 @@ null_draws["pooled_gate_chi_square"] = pooled
 null_draws["pass"] = bool(nulls) and null_draws["consistent_with_alpha"] and (
     pooled is None or pooled["p"] >= 0.05)
 effect_cases = [c for c in cases if c["hidden"]["effect"] != "none"]
+# Per hidden effect, how many of its draws pass, with the exact 95 % interval of that rate: a
+# proof of one draw per effect shows that the loop can, several draws how often it does.
+effects = {}
+for c in effect_cases:
+    e = effects.setdefault(c["hidden"]["effect"], {"draws": 0, "pass": 0})
+    e["draws"] += 1
+    e["pass"] += bool(c["pass"])
+for e in effects.values():
+    e["rate_interval_95"] = list(clopper_pearson(e["pass"], e["draws"]))
 proof = {"schema": "repose.synthetic_proof/2", "held_out_ratio_max": ratio_max,
-         "cases": cases, "null_draws": null_draws,
+         "cases": cases, "null_draws": null_draws, "effects": effects,
          "effect_cases_pass": bool(effect_cases) and all(c["pass"] for c in effect_cases),
          "pass": bool(effect_cases) and all(c["pass"] for c in effect_cases)
          and null_draws["pass"]}
