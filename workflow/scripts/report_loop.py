@@ -17,6 +17,20 @@ def _p_source(gate):
     return ""
 
 
+def _edge_caution(held_out_before):
+    """A residual within noise at the design box's edge is weak evidence: there an effect the
+    model lacks can be absorbed by μs, μr at the end of their range, as it was in the power
+    study's draw p5 (docs/loop-evidence.md), which went unnamed with its held-out error 4.75 sd."""
+    held = ("" if held_out_before is None else
+            f" The held-out observables are off by {fmt(held_out_before)} measured sds (RMS).")
+    return ("<p class=bad><strong>Weak evidence</strong>: no (μs, μr) inside the design box "
+            "matches the measured angles, so the model was checked at the box's edge, where an "
+            "effect the model lacks can be absorbed by μs, μr at the end of their range. "
+            f"“Within noise” here does not show that the model is right.{held} Widen the "
+            "design's range towards the bound the point lies on, or measure more observables, "
+            "and run again.</p>")
+
+
 def loop_section(discrepancy, before_after, summary, root_choice):
     d, s = discrepancy, summary
     dec = d["decision"]
@@ -33,6 +47,8 @@ def loop_section(discrepancy, before_after, summary, root_choice):
                "sides' replicates. Sensitivities to μs, μr: "
                + html.escape(", ".join(sorted({c["method"] for c in d.get("calibration", [])}))
                              or "none") + ".</p>")
+    if root_choice.get("kind", "root") != "root" and dec["outcome"] == "residual within noise":
+        out.append(_edge_caution(s["held_out_rms_normalised_error"]["before"]))
     rows = [[r["container"], r["observable"], r["unit"],
              f"{fmt(r['measured']['mean'], 4)} ± {fmt(r['measured']['sd'], 4)} ({r['measured']['n']})",
              f"{fmt(r['simulated']['mean'], 4)} ± {fmt(r['simulated']['sd'], 4)} ({r['simulated']['n']})",
