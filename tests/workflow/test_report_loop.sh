@@ -2,34 +2,40 @@
 # The report's closing-the-loop section warns when "within noise" is weak evidence: a loop worked
 # at the closest admissible point of the design box (no root inside it) can see a hidden effect
 # absorbed by mu_s, mu_r at the end of their range (power-study draw p5, docs/loop-evidence.md).
-# On a made-up discrepancy at such a point the section says so with the held-out error; at a
-# root inside the box, or with an effect chosen, it does not.
+# On a made-up discrepancy at such a point on the box's edge (mu_s 0.5 less the solver's inset)
+# the section says so, naming the bound, with the held-out error; at a closest point inside the
+# box (p6's (0.34, 0.047): no exact root, nowhere near a bound), at a root on the edge, or with an
+# effect chosen, it does not.
 source "$(dirname "$0")/lib.sh"
 out=$(cd workflow/scripts && /usr/bin/python3 - <<'PY' 2>&1
 from report_loop import loop_section
 
 
-def section(kind, outcome):
+def section(kind, outcome, x1=0.4999999996, x2=0.0446):
     gate = {"value": 15.6, "dof": 6, "p": 0.14}
     d = {"decision": {"outcome": outcome, "verdict": "made up", "candidate_threshold": 0.0167},
          "residuals": [], "chi_square": {"at_root": {"value": 32.0, "dof": 8, "p": 9e-5},
                                          "after_refit": gate},
          "base_refit": {"aic": 19.6, "method": "linear"}, "calibration": [], "error_split": [],
          "candidates": []}
-    s = {"root": {"group": 3, "x1": 0.5, "x2": 0.0446}, "added": None, "rounds": [],
+    s = {"root": {"group": 3, "x1": x1, "x2": x2}, "added": None, "rounds": [],
          "outcome": outcome, "clamped": None,
          "held_out_rms_normalised_error": {"before": 4.754, "after": 4.754, "ratio": 1.0}}
-    return loop_section(d, [], s, {"kind": kind, "why_no_sensitivities": ""})
+    return loop_section(d, [], s, {"kind": kind, "why_no_sensitivities": ""},
+                        {"x1": [0.1, 0.5], "x2": [0.01, 0.09]})
 
 
 edge = section("closest admissible point", "residual within noise")
-inside = section("root", "residual within noise")
+inside = section("closest admissible point", "residual within noise", 0.3397, 0.0475)
+root = section("root", "residual within noise")
 chosen = section("closest admissible point", "effect chosen")
-print("edge:", "Weak evidence" in edge and "off by 4.75 measured sds" in edge,
-      "inside:", "Weak evidence" in inside, "chosen:", "Weak evidence" in chosen)
+print("edge:", "Weak evidence" in edge and "off by 4.75 measured sds" in edge
+      and "μs at the design's upper bound 0.5:" in edge and "Extend the design to μs above 0.5," in edge,
+      "inside:", "Weak evidence" in inside, "root:", "Weak evidence" in root,
+      "chosen:", "Weak evidence" in chosen)
 PY
 )
-[ "$out" = "edge: True inside: False chosen: False" ] \
-  && pass "report: 'within noise' at the design box's edge is flagged as weak evidence (held-out 4.75 sd); not at a root inside the box, nor with an effect chosen" \
+[ "$out" = "edge: True inside: False root: False chosen: False" ] \
+  && pass "report: 'within noise' at the design box's edge is flagged as weak evidence, naming mu_s's upper bound 0.5 (held-out 4.75 sd); not at a closest point inside the box, a root, nor with an effect chosen" \
   || fail "report: weak evidence at the box's edge" "$out"
 finish

@@ -17,21 +17,38 @@ def _p_source(gate):
     return ""
 
 
-def _edge_caution(held_out_before):
-    """A residual within noise at the design box's edge is weak evidence: there an effect the
+def _bounds_held(root, design_box):
+    """The design box's bounds that the loop's point lies on, as (name, "lower"/"upper", value):
+    the closest admissible point may lie inside the box (p3, p6 of the power study) or on its
+    edge (p5, μs 0.5 less the solver's inset of 1e-9 of the range)."""
+    held = []
+    for key, name in (("x1", "μs"), ("x2", "μr")):
+        lo, hi = design_box[key]
+        tol = 1e-6 * (hi - lo)
+        for side, bound in (("lower", lo), ("upper", hi)):
+            if abs(root[key] - bound) <= tol:
+                held.append((name, side, bound))
+    return held
+
+
+def _edge_caution(bounds, held_out_before):
+    """A residual within noise on the design box's edge is weak evidence: there an effect the
     model lacks can be absorbed by μs, μr at the end of their range, as it was in the power
     study's draw p5 (docs/loop-evidence.md), which went unnamed with its held-out error 4.75 sd."""
+    where = " and ".join(f"{name} at the design's {side} bound {bound:g}"
+                         for name, side, bound in bounds)
+    widen = " and ".join(f"{name} {'below' if side == 'lower' else 'above'} {bound:g}"
+                         for name, side, bound in bounds)
     held = ("" if held_out_before is None else
             f" The held-out observables are off by {fmt(held_out_before)} measured sds (RMS).")
     return ("<p class=bad><strong>Weak evidence</strong>: no (μs, μr) inside the design box "
-            "matches the measured angles, so the model was checked at the box's edge, where an "
+            f"matches the measured angles, and the point closest to them has {where}: there an "
             "effect the model lacks can be absorbed by μs, μr at the end of their range. "
-            f"“Within noise” here does not show that the model is right.{held} Widen the "
-            "design's range towards the bound the point lies on, or measure more observables, "
-            "and run again.</p>")
+            f"“Within noise” here does not show that the model is right.{held} Extend the "
+            f"design to {widen}, or measure more observables, and run again.</p>")
 
 
-def loop_section(discrepancy, before_after, summary, root_choice):
+def loop_section(discrepancy, before_after, summary, root_choice, design_box):
     d, s = discrepancy, summary
     dec = d["decision"]
     cls = "ok" if dec["outcome"] in ("residual within noise", "effect chosen") else "bad"
@@ -47,8 +64,9 @@ def loop_section(discrepancy, before_after, summary, root_choice):
                "sides' replicates. Sensitivities to μs, μr: "
                + html.escape(", ".join(sorted({c["method"] for c in d.get("calibration", [])}))
                              or "none") + ".</p>")
-    if root_choice.get("kind", "root") != "root" and dec["outcome"] == "residual within noise":
-        out.append(_edge_caution(s["held_out_rms_normalised_error"]["before"]))
+    bounds = _bounds_held(root, design_box) if root_choice.get("kind", "root") != "root" else []
+    if bounds and dec["outcome"] == "residual within noise":
+        out.append(_edge_caution(bounds, s["held_out_rms_normalised_error"]["before"]))
     rows = [[r["container"], r["observable"], r["unit"],
              f"{fmt(r['measured']['mean'], 4)} ± {fmt(r['measured']['sd'], 4)} ({r['measured']['n']})",
              f"{fmt(r['simulated']['mean'], 4)} ± {fmt(r['simulated']['sd'], 4)} ({r['simulated']['n']})",
