@@ -61,7 +61,9 @@ if only:
                      f' (there: {\" \".join(names) or \"none\"})')
     cases = [x for x in cases if x['name'] in only]
     with open(overlay, 'w') as out:
-        yaml.safe_dump({'synthetic': {'cases': cases}}, out)
+        # In the configs' key order: Snakemake compares params as text, so a sorted copy of a
+        # case would make its answer's params differ from the whole config's.
+        yaml.safe_dump({'synthetic': {'cases': cases}}, out, sort_keys=False)
 d = c['design']
 print(c['results'], len(d['static_friction']) * len(d['rolling_friction']) * d['replicates']
       * len(d['containers']), ' '.join(x['name'] for x in cases))" \
