@@ -2,10 +2,12 @@
 # The report's closing-the-loop section warns when "within noise" is weak evidence: a loop worked
 # at the closest admissible point of the design box (no root inside it) can see a hidden effect
 # absorbed by mu_s, mu_r at the end of their range (power-study draw p5, docs/loop-evidence.md).
-# On a made-up discrepancy at such a point on the box's edge (mu_s 0.5 less the solver's inset)
-# the section says so, naming the bound, with the held-out error; at a closest point inside the
-# box (p6's (0.34, 0.047): no exact root, nowhere near a bound), at a root on the edge, or with an
-# effect chosen, it does not.
+# On a made-up discrepancy at such a point on the box's edge the section says so, naming the
+# bound, with the held-out error. At p5's mu_s 0.5 (less the solver's inset), which is also the
+# admissible limit (corn's mu_s < 0.5), it does not advise extending the design past it but says
+# the need is itself a sign; at mu_r's upper bound 0.09, a design bound only, it advises
+# extending the design. At a closest point inside the box (p6's (0.34, 0.047): no exact root,
+# nowhere near a bound), at a root on the edge, or with an effect chosen, it says nothing.
 source "$(dirname "$0")/lib.sh"
 out=$(cd workflow/scripts && /usr/bin/python3 - <<'PY' 2>&1
 from report_loop import loop_section
@@ -21,21 +23,28 @@ def section(kind, outcome, x1=0.4999999996, x2=0.0446):
     s = {"root": {"group": 3, "x1": x1, "x2": x2}, "added": None, "rounds": [],
          "outcome": outcome, "clamped": None,
          "held_out_rms_normalised_error": {"before": 4.754, "after": 4.754, "ratio": 1.0}}
-    return loop_section(d, [], s, {"kind": kind, "why_no_sensitivities": ""},
-                        {"x1": [0.1, 0.5], "x2": [0.01, 0.09]})
+    roots = {"design_box": {"x1": [0.1, 0.5], "x2": [0.01, 0.09]},
+             "admissible": {"x1_lower_exclusive": 0.0, "x1_upper_exclusive": 0.5,
+                            "x2_lower_inclusive": 0.0}}
+    return loop_section(d, [], s, {"kind": kind, "why_no_sensitivities": ""}, roots)
 
 
 edge = section("closest admissible point", "residual within noise")
+design_edge = section("closest admissible point", "residual within noise", 0.3, 0.09)
 inside = section("closest admissible point", "residual within noise", 0.3397, 0.0475)
 root = section("root", "residual within noise")
 chosen = section("closest admissible point", "effect chosen")
 print("edge:", "Weak evidence" in edge and "off by 4.75 measured sds" in edge
-      and "μs at the design's upper bound 0.5:" in edge and "Extend the design to μs above 0.5," in edge,
+      and "μs at the design's upper bound 0.5 (the limit the material allows):" in edge
+      and "beyond what the material allows are themselves a sign" in edge and "Extend" not in edge,
+      "design edge:", "μr at the design's upper bound 0.09:" in design_edge
+      and "Extend the design to μr above 0.09, or measure" in design_edge
+      and "material allows" not in design_edge,
       "inside:", "Weak evidence" in inside, "root:", "Weak evidence" in root,
       "chosen:", "Weak evidence" in chosen)
 PY
 )
-[ "$out" = "edge: True inside: False root: False chosen: False" ] \
-  && pass "report: 'within noise' at the design box's edge is flagged as weak evidence, naming mu_s's upper bound 0.5 (held-out 4.75 sd); not at a closest point inside the box, a root, nor with an effect chosen" \
+[ "$out" = "edge: True design edge: True inside: False root: False chosen: False" ] \
+  && pass "report: 'within noise' at the design box's edge is weak evidence: at mu_s 0.5, the material's limit, a sign of a missing effect; at mu_r 0.09, extend the design; nothing inside the box, at a root, or with an effect chosen" \
   || fail "report: weak evidence at the box's edge" "$out"
 finish

@@ -210,8 +210,7 @@ with open(i.loop_summary) as f:
     loop_summary = json.load(f)
 with open(i.loop_root) as f:
     loop_root = json.load(f)
-loop = loop_section(discrepancy, read_csv(i.loop_table), loop_summary, loop_root,
-                    roots["design_box"])
+loop = loop_section(discrepancy, read_csv(i.loop_table), loop_summary, loop_root, roots)
 
 proof = proof_sha = None
 if "proof" in i.keys():

@@ -17,17 +17,23 @@ def _p_source(gate):
     return ""
 
 
-def _bounds_held(root, design_box):
-    """The design box's bounds that the loop's point lies on, as (name, "lower"/"upper", value):
+def _bounds_held(root, design_box, admissible):
+    """The design box's bounds that the loop's point lies on, as (name, side, value, material):
     the closest admissible point may lie inside the box (p3, p6 of the power study) or on its
-    edge (p5, μs 0.5 less the solver's inset of 1e-9 of the range)."""
+    edge (p5, μs 0.5 less the solver's inset of 1e-9 of the range). material: the bound is also
+    the admissible region's, the limit the material allows (μs < 0.5 for corn, the paper's §3.1),
+    so extending the design past it cannot help."""
+    limits = {("x1", "lower"): admissible.get("x1_lower_exclusive"),
+              ("x1", "upper"): admissible.get("x1_upper_exclusive"),
+              ("x2", "lower"): admissible.get("x2_lower_inclusive")}
     held = []
     for key, name in (("x1", "μs"), ("x2", "μr")):
         lo, hi = design_box[key]
         tol = 1e-6 * (hi - lo)
         for side, bound in (("lower", lo), ("upper", hi)):
             if abs(root[key] - bound) <= tol:
-                held.append((name, side, bound))
+                limit = limits.get((key, side))
+                held.append((name, side, bound, limit is not None and abs(limit - bound) <= tol))
     return held
 
 
@@ -36,19 +42,25 @@ def _edge_caution(bounds, held_out_before):
     model lacks can be absorbed by μs, μr at the end of their range, as it was in the power
     study's draw p5 (docs/loop-evidence.md), which went unnamed with its held-out error 4.75 sd."""
     where = " and ".join(f"{name} at the design's {side} bound {bound:g}"
-                         for name, side, bound in bounds)
-    widen = " and ".join(f"{name} {'below' if side == 'lower' else 'above'} {bound:g}"
-                         for name, side, bound in bounds)
+                         + (" (the limit the material allows)" if material else "")
+                         for name, side, bound, material in bounds)
+    extend = [f"{name} {'below' if side == 'lower' else 'above'} {bound:g}"
+              for name, side, bound, material in bounds if not material]
+    todo = ((f"Extend the design to {' and '.join(extend)}, or measure" if extend else "Measure")
+            + " more observables, and run again.")
+    if any(m for *_, m in bounds):
+        todo = ("Measured angles that need μs, μr beyond what the material allows are themselves "
+                "a sign that the model lacks an effect. " + todo)
     held = ("" if held_out_before is None else
             f" The held-out observables are off by {fmt(held_out_before)} measured sds (RMS).")
     return ("<p class=bad><strong>Weak evidence</strong>: no (μs, μr) inside the design box "
             f"matches the measured angles, and the point closest to them has {where}: there an "
             "effect the model lacks can be absorbed by μs, μr at the end of their range. "
-            f"“Within noise” here does not show that the model is right.{held} Extend the "
-            f"design to {widen}, or measure more observables, and run again.</p>")
+            f"“Within noise” here does not show that the model is right.{held} {todo}</p>")
 
 
-def loop_section(discrepancy, before_after, summary, root_choice, design_box):
+def loop_section(discrepancy, before_after, summary, root_choice, roots):
+    """roots: roots.json, for the design box and the admissible region the point is judged in."""
     d, s = discrepancy, summary
     dec = d["decision"]
     cls = "ok" if dec["outcome"] in ("residual within noise", "effect chosen") else "bad"
@@ -64,7 +76,8 @@ def loop_section(discrepancy, before_after, summary, root_choice, design_box):
                "sides' replicates. Sensitivities to μs, μr: "
                + html.escape(", ".join(sorted({c["method"] for c in d.get("calibration", [])}))
                              or "none") + ".</p>")
-    bounds = _bounds_held(root, design_box) if root_choice.get("kind", "root") != "root" else []
+    bounds = (_bounds_held(root, roots["design_box"], roots.get("admissible", {}))
+              if root_choice.get("kind", "root") != "root" else [])
     if bounds and dec["outcome"] == "residual within noise":
         out.append(_edge_caution(bounds, s["held_out_rms_normalised_error"]["before"]))
     rows = [[r["container"], r["observable"], r["unit"],
