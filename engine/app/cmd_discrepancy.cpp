@@ -28,7 +28,7 @@ constexpr const char* kUsage =
                           [--sensitivity sens.csv] [--fit CONTAINER=fit.json]... [--root x1,x2]
                           [--fit-sensitivity D1,D2] [--alpha 0.05] [--calibrated K]
                           [--fitted K] [--base-refit linear|surfaces --box a1,b1,a2,b2]
-                          [--null-draws 4000]
+                          [--step-box a1,b1,a2,b2] [--null-draws 4000]
 
 Residual (measured mean - verification mean) on every observable both files have, with its
 noise; chi^2 against noise; with --sensitivity (common-seed finite differences: rows
@@ -46,7 +46,10 @@ with K parameters (a recalibration round's), so chi^2 as it stands has n - K deg
 --base-refit surfaces (needs --fit-sensitivity): the base model's mu_s, mu_r are refitted on the
 fitted surfaces themselves, nonlinearly, inside the box a1 <= mu_s <= b1, a2 <= mu_r <= b2
 (the design's range), and the attribution is made about that point; the default, linear, is
-one linear step about the root. --null-draws N: the refit's p-values (the gate's and each
+one linear step about the root. --step-box a1,b1,a2,b2 (needs --root and calibration
+sensitivities): each candidate's augmented fit is made again with mu_s, mu_r after its step held
+in the box (augmented_in_box), for a recalibration step that stays where the surfaces were
+fitted; the decision is unchanged. --null-draws N: the refit's p-values (the gate's and each
 candidate's) come from N parametric bootstrap draws of the replicates under "no model-form
 error", because weights estimated from 3-5 replicates give chi^2 heavier tails; 0 takes the
 chi^2 tails instead. See docs/discrepancy.md.
@@ -64,17 +67,17 @@ Eigen::Vector2d parse_pair(const std::string& text, const std::string& option) {
           repose::app::parse_number(text.substr(comma + 1), option)};
 }
 
-FactorBox parse_box(const std::string& text) {
+FactorBox parse_box(const std::string& text, const std::string& option) {
   std::vector<double> v;
   std::size_t start = 0;
   while (true) {
     const auto comma = text.find(',', start);
-    v.push_back(repose::app::parse_number(text.substr(start, comma - start), "--box"));
+    v.push_back(repose::app::parse_number(text.substr(start, comma - start), option));
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
   if (v.size() != 4 || !(v[0] < v[1] && v[2] < v[3]))
-    throw repose::InputError("command line", "--box",
+    throw repose::InputError("command line", option,
                              "expected a1,b1,a2,b2 with a1 < b1 and a2 < b2, got '" + text + "'");
   return {{v[0], v[2]}, {v[1], v[3]}};
 }
@@ -167,7 +170,7 @@ int run_discrepancy(const std::vector<std::string>& args) {
   const repose::app::Options opts(
       args,
       {"measured", "verification", "sensitivity", "root", "fit-sensitivity", "alpha", "calibrated",
-       "fitted", "base-refit", "box", "null-draws", "out"},
+       "fitted", "base-refit", "box", "step-box", "null-draws", "out"},
       {"fit"});
   if (opts.help()) {
     fmt::print("{}", kUsage);
@@ -231,18 +234,32 @@ int run_discrepancy(const std::vector<std::string>& args) {
     const auto box = opts.get("box");
     if (!box)
       throw repose::InputError("command line", "--box", "required with --base-refit surfaces");
-    relinearisation = refit_base(residuals, surfaces, root, parse_box(*box));
+    relinearisation = refit_base(residuals, surfaces, root, parse_box(*box, "--box"));
   } else if (opts.get("box")) {
     throw repose::InputError("command line", "--box", "only with --base-refit surfaces");
   }
   const auto sens_path = opts.get("sensitivity");
+  std::optional<StepBox> step_box;
+  if (const auto text = opts.get("step-box")) {
+    if (!root_text)
+      throw repose::InputError("command line", "--step-box", "needs --root (the step's start)");
+    if (!fit_steps && !sens_path)
+      throw repose::InputError("command line", "--step-box",
+                               "needs the calibration sensitivities (--sensitivity or "
+                               "--fit-sensitivity): without them nothing steps");
+    step_box = StepBox{root, parse_box(*text, "--step-box")};
+  }
   // The calibration columns are the surfaces' gradients where the attribution is made.
   auto split = sensitivities(sens_path, fit_steps, surfaces,
                              relinearisation ? relinearisation->point : root, residuals);
+  if (step_box && (!split || split->calibration.size() != kCalibrationParameters.size()))
+    throw repose::InputError(sens_path.value_or("command line"), "parameter",
+                             "--step-box needs sensitivities to both static_friction and "
+                             "rolling_friction");
   auto splits = error_splits(surfaces, root, residuals);
   DiscrepancyReport report =
       analyse(std::move(residuals), std::move(split), sens_path.value_or("--fit-sensitivity"),
-              options, std::move(relinearisation), null_options);
+              options, std::move(relinearisation), null_options, std::move(step_box));
   report.error_splits = std::move(splits);
 
   json doc = to_json(report);
@@ -259,6 +276,7 @@ int run_discrepancy(const std::vector<std::string>& args) {
       {"fitted", options.fitted_parameters},
       {"base_refit", base_refit},
       {"box", opts.get("box") ? json(*opts.get("box")) : json(nullptr)},
+      {"step_box", opts.get("step-box") ? json(*opts.get("step-box")) : json(nullptr)},
       {"null_draws", null_options.draws},
       {"null_seed", null_options.seed}};
   doc["engine_version"] = repose::engine_version();

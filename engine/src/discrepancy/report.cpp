@@ -1,6 +1,8 @@
 #include "repose/discrepancy/report.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -125,7 +127,8 @@ json after_refit_json(const Attribution& a) {
 DiscrepancyReport analyse(ResidualSet residuals, std::optional<SensitivitySplit> sensitivities,
                           const std::string& sensitivity_source, const DecisionOptions& options,
                           std::optional<Relinearisation> relinearisation,
-                          const NullDistributionOptions& null_options) {
+                          const NullDistributionOptions& null_options,
+                          std::optional<StepBox> step_box) {
   const Eigen::Index n = static_cast<Eigen::Index>(residuals.rows.size());
   Eigen::MatrixXd j(n, 0);
   std::vector<CandidateSignature> candidates;
@@ -140,7 +143,9 @@ DiscrepancyReport analyse(ResidualSet residuals, std::optional<SensitivitySplit>
   if (relinearisation && (!sensitivities || sensitivities->calibration.size() != 2 ||
                           relinearisation->residual.size() != n))
     throw std::invalid_argument("analyse: a relinearisation needs two calibration columns");
-  DiscrepancyReport report{std::move(residuals), std::move(sensitivities), {}, {}, {}, {}};
+  if (step_box && (!sensitivities || sensitivities->calibration.size() != 2))
+    throw std::invalid_argument("analyse: a step box needs two calibration columns");
+  DiscrepancyReport report{std::move(residuals), std::move(sensitivities), {}, {}, {}, {}, {}, {}};
   const Eigen::VectorXd at_root = report.residuals.residuals();
   const Eigen::MatrixXd weights = report.residuals.weights();
   try {
@@ -152,6 +157,33 @@ DiscrepancyReport analyse(ResidualSet residuals, std::optional<SensitivitySplit>
                      "these observables, so they cannot be refitted separately");
   }
   auto& a = report.attribution;
+  if (step_box) {
+    // The attribution is about the relinearisation's point when there is one, the root
+    // otherwise; a coefficient c there moves mu_k to about + c delta_k, which must stay in the
+    // box. The counts from the root are added below with the unbounded fits'.
+    const Eigen::Vector2d about = relinearisation ? relinearisation->point : step_box->from;
+    const Eigen::VectorXd& r = relinearisation ? relinearisation->residual : at_root;
+    for (std::size_t k = 0; k < a.candidates.size(); ++k) {
+      if (!a.candidates[k].augmented) {
+        report.steps_in_box.emplace_back();
+        continue;
+      }
+      Eigen::MatrixXd design(r.size(), 3);
+      design << j, candidates[k].change;
+      constexpr double kInf = std::numeric_limits<double>::infinity();
+      Eigen::Vector3d lower = Eigen::Vector3d::Constant(-kInf);  // the strength: unbounded
+      Eigen::Vector3d upper = Eigen::Vector3d::Constant(kInf);
+      for (int c = 0; c < 2; ++c) {
+        const double delta = report.sensitivities->calibration[c].delta;
+        const double to_lower = (step_box->box.lower[c] - about[c]) / delta;
+        const double to_upper = (step_box->box.upper[c] - about[c]) / delta;
+        lower[c] = std::min(to_lower, to_upper);
+        upper[c] = std::max(to_lower, to_upper);
+      }
+      report.steps_in_box.push_back(bounded_least_squares(r, weights, design, lower, upper));
+    }
+    report.step_box = std::move(step_box);
+  }
   // Nothing is refitted at the root, so each observable's normal score is exact there; with
   // plain weights t^2 would add up heavy tails.
   a.chi_square_at_root = report.residuals.normal_score_chi_square();
@@ -164,6 +196,8 @@ DiscrepancyReport analyse(ResidualSet residuals, std::optional<SensitivitySplit>
       a.base.coefficients[k] += shift;
       for (auto& c : a.candidates)
         if (c.augmented) c.augmented->coefficients[k] += shift;
+      for (auto& b : report.steps_in_box)
+        if (b) b->fit.coefficients[k] += shift;
     }
     report.relinearisation = std::move(relinearisation);
   }
@@ -247,6 +281,17 @@ json to_json(const DiscrepancyReport& report) {
       auto columns = calibration;
       columns.push_back(&s);
       entry["augmented"] = fit_json(*c.augmented, columns, set);
+      if (report.step_box && report.steps_in_box[k]) {
+        const BoundedFit& b = *report.steps_in_box[k];
+        json in_box = fit_json(b.fit, columns, set);
+        for (std::size_t p = 0; p < b.active.size(); ++p)
+          in_box["parameters"][p]["at_bound"] = b.active[p] == Bound::free    ? json(nullptr)
+                                                : b.active[p] == Bound::lower ? json("lower")
+                                                                              : json("upper");
+        const auto& box = report.step_box->box;
+        in_box["box"] = {box.lower[0], box.upper[0], box.lower[1], box.upper[1]};
+        entry["augmented_in_box"] = in_box;
+      }
     }
     candidates.push_back(entry);
   }

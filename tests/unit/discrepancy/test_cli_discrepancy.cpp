@@ -257,6 +257,67 @@ TEST_CASE("repose discrepancy names the hidden effect and recovers its strength"
         std::string::npos);
 }
 
+TEST_CASE("repose discrepancy --step-box holds the step's mu_s, mu_r inside the box",
+          "[discrepancy][cli]") {
+  cli::Workdir w("step_box");
+  // Flat surfaces, for --root (the step's start) and the error split alone.
+  std::string fits;
+  for (std::size_t i = 0; i < kObs.size(); ++i) {
+    json cov = json::array();
+    for (int a = 0; a < 6; ++a) cov.push_back(json::array({0, 0, 0, 0, 0, 0}));
+    const std::string name = fmt::format("fit{}.json", i);
+    w.write(name, json{{"response", kObs[i].observable},
+                       {"surface",
+                        {{"coefficients", {kObs[i].sim_mean, 0, 0, 0, 0, 0}}, {"covariance", cov}}}}
+                      .dump());
+    fits += fmt::format(" --fit {}={}", kObs[i].container, w.path(name));
+  }
+  const std::string cmd = write_known_case(w) + fits + " --root 0.3,0.05";
+  // The free step goes to mu_s 0.3 + 0.02, mu_r 0.05 - 0.006.
+  REQUIRE(w.repose(cmd + " --step-box 0.1,0.5,0.01,0.09").exit_code == 0);
+  const json wide = json::parse(w.read("d.json"));
+  const auto& free = wide["candidates"][0]["augmented"];
+  const auto& same = wide["candidates"][0]["augmented_in_box"];
+  for (int k = 0; k < 3; ++k) {
+    CHECK(same["parameters"][k]["change"].get<double>() ==
+          Approx(free["parameters"][k]["change"].get<double>()).epsilon(1e-9));
+    CHECK(same["parameters"][k]["at_bound"].is_null());
+  }
+  CHECK(wide["inputs"]["step_box"] == "0.1,0.5,0.01,0.09");
+
+  const auto run = w.repose(cmd + " --step-box 0.1,0.31,0.01,0.09");
+  INFO(run.err);
+  REQUIRE(run.exit_code == 0);
+  const json d = json::parse(w.read("d.json"));
+  const auto& held = d["candidates"][0]["augmented_in_box"];
+  CHECK(held["box"] == json::array({0.1, 0.31, 0.01, 0.09}));
+  CHECK(held["parameters"][0]["change"].get<double>() == Approx(0.01).epsilon(1e-12));
+  CHECK(held["parameters"][0]["at_bound"] == "upper");
+  CHECK(held["parameters"][0]["change_se"].get<double>() == 0.0);
+  CHECK(held["parameters"][1]["at_bound"].is_null());
+  CHECK(held["parameters"][2]["at_bound"].is_null());
+  // The exact fit is out of reach, and mu_r and the strength are refitted with mu_s held.
+  CHECK(held["chi_square"].get<double>() > 1e-3);
+  CHECK(std::abs(held["parameters"][2]["change"].get<double>() -
+                 free["parameters"][2]["change"].get<double>()) > 1.0);
+  CHECK(held["parameter_count"] == 2);
+  // The decision and the unbounded fit are those without a box.
+  CHECK(d["decision"] == wide["decision"]);
+  CHECK(d["candidates"][0]["augmented"] == free);
+  // A step in the box exactly where there is an augmented fit (identifiable candidates).
+  for (const auto& c : d["candidates"])
+    CHECK(c.contains("augmented_in_box") == !c["augmented"].is_null());
+
+  for (const char* bad : {"0.1,0.5,0.01", "0.5,0.1,0.01,0.09", "a,b,c,d"}) {
+    const auto refused = w.repose(cmd + " --step-box " + bad);
+    CHECK(refused.exit_code == 2);
+    CHECK(refused.err.find("field '--step-box'") != std::string::npos);
+  }
+  const auto no_root = w.repose(write_known_case(w) + " --step-box 0.1,0.5,0.01,0.09");
+  CHECK(no_root.exit_code == 2);
+  CHECK(no_root.err.find("field '--step-box'") != std::string::npos);
+}
+
 TEST_CASE("repose discrepancy rejects bad input naming the file and the field",
           "[discrepancy][cli]") {
   cli::Workdir w("bad");

@@ -8,11 +8,13 @@
 #include <nlohmann/json.hpp>
 
 #include "repose/discrepancy/attribution.hpp"
+#include "repose/discrepancy/bounded_least_squares.hpp"
 #include "repose/discrepancy/decision.hpp"
 #include "repose/discrepancy/error_split.hpp"
 #include "repose/discrepancy/null_distribution.hpp"
 #include "repose/discrepancy/residual.hpp"
 #include "repose/discrepancy/sensitivity.hpp"
+#include "repose/discrepancy/surface_refit.hpp"
 
 namespace repose::discrepancy {
 
@@ -28,6 +30,14 @@ struct Relinearisation {
   bool on_boundary = false;
 };
 
+// Where a recalibration step may take mu_s, mu_r (bounded_least_squares.hpp): `from` is the
+// point the fits' changes are counted from (--root), `box` what the point after the step must
+// stay in (the design's range, where the surfaces that give the step's Jacobian were fitted).
+struct StepBox {
+  Eigen::Vector2d from;
+  FactorBox box;
+};
+
 struct DiscrepancyReport {
   ResidualSet residuals;
   std::optional<SensitivitySplit> sensitivities;  // none: parameters held at the root
@@ -35,6 +45,10 @@ struct DiscrepancyReport {
   Decision decision;
   std::vector<ErrorSplit> error_splits;
   std::optional<Relinearisation> relinearisation;  // none: the linear step about the root
+  std::optional<StepBox> step_box;
+  // Per candidate, with a step box: its augmented fit with mu_s, mu_r held in the box (the
+  // strength unbounded); none where the candidate has no augmented fit.
+  std::vector<std::optional<BoundedFit>> steps_in_box;
 };
 
 // Without sensitivities the attribution has no calibration columns and no candidates. Throws
@@ -44,11 +58,14 @@ struct DiscrepancyReport {
 // calibration changes are counted from the root, as without one.
 // chi^2 at the root (and the base model's, when nothing is refitted) adds the normal scores z^2;
 // with calibration columns the fits are weighted by 1 / Var r and the gate's and candidates'
-// p-values come from `null_options.draws` bootstrap draws.
+// p-values come from `null_options.draws` bootstrap draws. With a step box (and two calibration
+// columns) each augmented fit is made again with the point after its step held in the box; the
+// decision is the unbounded fits'.
 DiscrepancyReport analyse(ResidualSet residuals, std::optional<SensitivitySplit> sensitivities,
                           const std::string& sensitivity_source, const DecisionOptions& options,
                           std::optional<Relinearisation> relinearisation = std::nullopt,
-                          const NullDistributionOptions& null_options = {});
+                          const NullDistributionOptions& null_options = {},
+                          std::optional<StepBox> step_box = std::nullopt);
 
 nlohmann::json to_json(const DiscrepancyReport& report);
 
