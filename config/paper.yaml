@@ -49,6 +49,12 @@ loop:
   # on fresh draws by the study written down beforehand (config/synthetic_surfaces_study.yaml)
   # and did not meet its first criterion (docs/loop-evidence.md).
   base_refit: linear
+  # Where a recalibration round's step may take mu_s, mu_r: "design", inside the design's range,
+  # the step refitted with the bounds it meets held (repose discrepancy --step-box); "none",
+  # anywhere. The mu_s, mu_r sensitivities are gradients of surfaces fitted over the design
+  # runs, so beyond them the step and the next round's gradients are extrapolations (the power
+  # study's p8 went to mu_s 0.84; docs/loop-evidence.md).
+  step_box: design
   steps:                # steps of the calibration parameters: the unit the sensitivities are
     static_friction: 0.1  # reported in, and for "runs" the finite-difference steps, large enough
     rolling_friction: 0.02  # to stand out of the replicate noise (~2-3 deg a run at full scale)

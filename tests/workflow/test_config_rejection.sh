@@ -37,6 +37,11 @@ printf 'results: %s/r3b\nloop:\n  base_refit: surfaces\n  calibration_sensitivit
 rejected "config: loop.base_refit surfaces without surface sensitivities, rejected" \
   "$T/refit.yaml" "loop.base_refit"
 
+# 3c. A step box that is neither the design's nor none.
+printf 'results: %s/r3c\nloop:\n  step_box: sideways\n' "$T" > "$T/step_box.yaml"
+rejected "schema: loop.step_box not design or none, rejected" "$T/step_box.yaml" "step_box" \
+  "sideways"
+
 # 4. A broken variety: a negative mix weight. `repose variety check` names the file and field;
 #    no run file and no simulation result may exist afterwards.
 mkdir -p "$T/varieties"

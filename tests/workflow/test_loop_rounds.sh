@@ -2,10 +2,12 @@
 # The loop's recalibration rounds on made-up discrepancies, in seconds (the loop test,
 # test_loop.sh, takes these paths only when its data happen to lead there). Two rounds:
 # round 1's step asks for size_std 0.5, beyond the candidate's limit of 0.3
-# (config/loop_smoke.yaml), and must be clamped to 0.3 with the clamp recorded. Round 1's runs
-# then fit the measured data worse than the verification did (chi^2 9 against 5), so its step
-# is rejected and round 2 must go half as far from the root: mu_s 0.3 -> 0.31 (round 1: 0.32),
-# mu_r 0.05 -> 0.045 (0.04), size_std 0.15 (0.3). If round 2's runs fit worse too (chi^2 7),
+# (config/loop_smoke.yaml), and must be clamped to 0.3 with the clamp recorded. Its unbounded
+# step would take mu_s to 0.32; the step held in the box (augmented_in_box, as
+# `repose discrepancy --step-box` writes it) stops at 0.31, and that is the one to take, with
+# the bound recorded. Round 1's runs then fit the measured data worse than the verification
+# did (chi^2 9 against 5), so its step is rejected and round 2 must go half as far from the
+# root: mu_s 0.3 -> 0.305 (round 1: 0.31), mu_r 0.05 -> 0.045 (0.04), size_std 0.15 (0.3). If round 2's runs fit worse too (chi^2 7),
 # the loop must report "repair rejected", add nothing, and give the model before as the model
 # after; if they fit better (chi^2 4), round 2 is the model after, and round 1 is not kept.
 # Raising loop.rounds to 3 then must add round 3 and leave rounds 1 and 2 as they are.
@@ -20,21 +22,27 @@ import json, sys
 loop, chi2_round2 = sys.argv[1], float(sys.argv[2])
 
 
-def discrepancy(chi2, chosen):
+def discrepancy(chi2, chosen, in_box=False):
     """What the rules read of a discrepancy.json: the chi^2 as it stands and the decision."""
     aug = {"parameters": [{"parameter": "static_friction", "change": 0.02, "change_se": 0.01},
                           {"parameter": "rolling_friction", "change": -0.01, "change_se": 0.005},
                           {"parameter": "size_std", "change": 0.5, "change_se": 0.1}]}
+    cand = {"parameter": "size_std", "augmented": aug}
+    if in_box:
+        cand["augmented_in_box"] = {"box": [0.1, 0.31, 0.01, 0.09], "parameters": [
+            {"parameter": "static_friction", "change": 0.01, "change_se": 0.0, "at_bound": "upper"},
+            {"parameter": "rolling_friction", "change": -0.01, "change_se": 0.006, "at_bound": None},
+            {"parameter": "size_std", "change": 0.5, "change_se": 0.12, "at_bound": None}]}
     return {"inputs": {"alpha": 0.05},
             "chi_square": {"at_root": {"value": chi2, "dof": 2, "p": 0.01},
                            "after_refit": {"value": chi2, "dof": 0, "p": None,
                                            "calibration_parameters": 2}},
-            "candidates": [{"parameter": "size_std", "augmented": aug}],
+            "candidates": [cand],
             "decision": {"outcome": "effect chosen", "chosen": chosen, "verdict": "made up"}}
 
 
 json.dump({"group": 2, "x1": 0.3, "x2": 0.05, "testable": True}, open(f"{loop}/root.json", "w"))
-json.dump(discrepancy(5.0, "size_std"), open(f"{loop}/discrepancy.json", "w"))
+json.dump(discrepancy(5.0, "size_std", in_box=True), open(f"{loop}/discrepancy.json", "w"))
 json.dump(discrepancy(9.0, "size_std"), open(f"{loop}/round2/discrepancy.json", "w"))
 json.dump(discrepancy(chi2_round2, "size_std"), open(f"{loop}/round3/discrepancy.json", "w"))
 for name, angle in (("verify.csv", 23.0), ("round1/runs.csv", 30.0), ("round2/runs.csv", 26.0)):
@@ -78,8 +86,16 @@ if scenario == "worse":
     check(bool(design1) and all(d["effects"] == "size_std=0.3" for d in design1),
           "loop rounds: round 1's runs are laid out at the clamped strength",
           [d.get("effects") for d in design1])
+    check(r1.get("step") == "in the design box"
+          and abs(added.get("static_friction", 0) - 0.31) < 1e-12
+          and abs(added.get("static_friction_se", 1) - 0.0) < 1e-12
+          and r1["held"] == [{"parameter": "static_friction", "bound": "upper", "value": 0.31,
+                              "unbounded_change": 0.02}]
+          and all(abs(float(d["static_friction"]) - 0.31) < 1e-12 for d in design1),
+          "loop rounds: the step held in the design box is taken, and the bound recorded",
+          {"step": r1.get("step"), "added": r1["added"], "held": r1.get("held")})
     a2 = r2["added"] or {}
-    halfway = (abs(a2.get("static_friction", 0) - 0.31) < 1e-12
+    halfway = (abs(a2.get("static_friction", 0) - 0.305) < 1e-12
                and abs(a2.get("rolling_friction", 0) - 0.045) < 1e-12
                and abs(a2.get("theta", 0) - 0.15) < 1e-12)
     check(halfway and (r2["damped"] or {}).get("from_round") == 0

@@ -98,6 +98,7 @@ rule discrepancy:
         alpha=config["loop"]["alpha"],
         steps=config["loop"]["steps"],
         base_refit=config["loop"]["base_refit"],
+        step_box=config["loop"]["step_box"],
         box=DESIGN_BOX,
     log:
         f"{R}/logs/loop/discrepancy.log",
@@ -199,6 +200,8 @@ rule round_discrepancy:
         engine_sha256=ENGINE_SHA256,
         alpha=config["loop"]["alpha"],
         steps=config["loop"]["steps"],
+        step_box=config["loop"]["step_box"],
+        box=DESIGN_BOX,
     log:
         f"{R}/logs/loop/round{{round}}/discrepancy.log",
     benchmark:

@@ -1,7 +1,7 @@
 # Stage 7: the paper's figures from this run's data, and a self-contained HTML report.
 
 PAPER = "data/paper"
-DESIGN_BOX = [min(config["design"]["static_friction"]), max(config["design"]["static_friction"]),
+DESIGN_BOUNDS = [min(config["design"]["static_friction"]), max(config["design"]["static_friction"]),
               min(config["design"]["rolling_friction"]), max(config["design"]["rolling_friction"])]
 # Paper figure numbers of each figure file (the report's captions use them).
 FIGURES = {
@@ -92,7 +92,7 @@ rule figure_response_surfaces:
         figure_m=m(f"{R}/figures/response_surfaces.png"),
     params:
         containers=CONTAINERS,
-        design_box=DESIGN_BOX,
+        design_box=DESIGN_BOUNDS,
     log:
         f"{R}/logs/figures/response_surfaces.log",
     benchmark:

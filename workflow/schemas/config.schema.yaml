@@ -59,12 +59,15 @@ properties:
   loop:
     type: object
     additionalProperties: false
-    required: [alpha, pairs, after_replicates, rounds, calibration_sensitivity, base_refit, steps, candidates]
+    required: [alpha, pairs, after_replicates, rounds, calibration_sensitivity, base_refit, step_box, steps, candidates]
     properties:
       alpha: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
       base_refit:
         enum: [linear, surfaces]
         description: "the gate's refit of mu_s, mu_r at the root: one linear step, or nonlinear on the fitted surfaces inside the design's range (needs calibration_sensitivity surfaces)"
+      step_box:
+        enum: [design, none]
+        description: "where a recalibration step may take mu_s, mu_r: inside the design's range, where the surfaces that give its Jacobian were fitted, or anywhere (none)"
       calibration_sensitivity:
         enum: [surfaces, runs]
         description: "sensitivities to mu_s, mu_r: gradients of surfaces fitted over the design runs, or finite-difference runs at the root"

@@ -132,7 +132,7 @@ for r, table in zip(recalibrations, round_tables + [None]):
     k = r["round"]
     entry = {"round": k, "start": r["start"], "added": r["added"],
              "clamped": r["clamped"], "stopped": r["stopped"], "residual_here": r["residual_here"],
-             "damped": r.get("damped"),
+             "damped": r.get("damped"), "held": r.get("held", []),
              "chi_square_of_runs": chi2[k] if table is not None else None,
              "kept": table is not None and chain[k - 1][1]}
     if table is not None and r["added"]:

@@ -59,6 +59,14 @@ def _edge_caution(bounds, held_out_before):
             f"“Within noise” here does not show that the model is right.{held} {todo}</p>")
 
 
+def _step_held(held):
+    """The design box's bounds a round's step was held at, as the rounds table says it."""
+    names = {"static_friction": "μs", "rolling_friction": "μr"}
+    return ", ".join(f"held at {names.get(h['parameter'], h['parameter'])} = {h['value']:.4g} "
+                     f"(unbounded step: {'+' if h['unbounded_change'] >= 0 else ''}"
+                     f"{h['unbounded_change']:.3g})" for h in held)
+
+
 def loop_section(discrepancy, before_after, summary, root_choice, roots):
     """roots: roots.json, for the design box and the admissible region the point is judged in."""
     d, s = discrepancy, summary
@@ -150,17 +158,22 @@ def loop_section(discrepancy, before_after, summary, root_choice, roots):
                         "theta": r["added"]["theta"]}) if r["added"] else "–",
                  fmt(r.get("chi_square_of_runs")), fmt(r.get("held_out_rms_normalised_error")),
                  "yes" if r.get("kept") else ("–" if r["added"] is None else "no"),
-                 html.escape(r["stopped"] or (f"half a step: {r['damped']['why']}"
-                                              if r.get("damped") else ""))] for r in rounds]
+                 html.escape("; ".join(filter(None, [
+                     r["stopped"] or (f"half a step: {r['damped']['why']}"
+                                      if r.get("damped") else ""),
+                     _step_held(r.get("held", []))])))] for r in rounds]
         out.append("<h3>Recalibration rounds</h3>" + table(
             ["round", "from (μs, μr, θ)", "to (μs, μr, θ)", "χ² of its runs",
-             "held-out RMS error / sd", "kept", "damped or stopped"], rows, left=0)
+             "held-out RMS error / sd", "kept", "damped, held or stopped"], rows, left=0)
             + f"<p class=note>χ² of the verification at the root: {fmt(s.get('chi_square_at_root'))}. "
               "Round 1 adds the effect; each later round is one more Gauss–Newton step from the "
               "runs of the round before, with the same sensitivities. A round is kept only when "
               "its runs fit the measured data better (lower χ², nothing refitted) than the last "
               "model kept; a step that does not is tried again at half its length from that "
-              "model. The rounds stop at a kept residual within noise"
+              "model. With <code>loop.step_box: design</code> a step is refitted with μs, μr "
+              "held inside the design's range where it would leave it: beyond it the "
+              "sensitivities are extrapolated surfaces. The rounds stop at a kept residual "
+              "within noise"
             + (f", or after {s['rounds_allowed']} (<code>loop.rounds</code>)"
                if s.get("rounds_allowed") else "")
             + ". The errors below are the last kept round's.</p>")

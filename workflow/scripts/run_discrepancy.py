@@ -7,7 +7,10 @@ discrepancy: the verification at the root, every candidate. round_discrepancy (r
 the runs of round k - 1 at the point it reached, with the chosen effect already on; its
 sensitivity rows are the only candidate, so the augmented fit is the next step. That point's
 mu_s, mu_r and theta were fitted to these measured data, so its chi^2 as it stands (the rounds'
-"within noise" stop) is on n - 3 degrees of freedom (`--fitted 3`)."""
+"within noise" stop) is on n - 3 degrees of freedom (`--fitted 3`).
+
+With loop.step_box "design", every augmented fit is also made with mu_s, mu_r after its step
+held inside the design's range (`--step-box`): the step the recalibration takes."""
 import csv
 import json
 import sys
@@ -51,6 +54,8 @@ else:
         # the design's range, where the surfaces were not fitted.
         if getattr(p, "base_refit", "linear") == "surfaces" and "previous" not in i.keys():
             cmd += ["--base-refit", "surfaces", "--box", p.box]
+    if p.step_box == "design" and (has_runs or root["calibration_sensitivity"] == "surfaces"):
+        cmd += ["--step-box", p.box]
 for fit in i.fits:
     with open(fit) as f:
         container = json.load(f)["container"]

@@ -14,6 +14,13 @@ rejected and round k goes half as far from the same anchor instead, a damped ste
 again while rounds are left. The rounds stop early, adding nothing, when round k - 1's kept
 residual is within noise as it stands, or when the effect is no longer identifiable there.
 
+With loop.step_box "design" (the default), `repose discrepancy --step-box` has refitted the
+step with mu_s, mu_r after it held inside the design's range, and that step is taken: the
+sensitivities to mu_s, mu_r are gradients of surfaces fitted over the design runs, so a step
+beyond them is taken on extrapolated surfaces, and the next round's gradients there mean
+nothing (the power study's p8, docs/loop-evidence.md). The bounds it met are recorded under
+`held`.
+
 A value outside what the engine accepts (`repose effects`) is clamped to its bound, just inside
 an exclusive one, and so is a strength beyond the candidate's `limit` (loop.candidates): the
 step is linear, and a Gauss-Newton step can overshoot to strengths that are neither plausible
@@ -94,7 +101,7 @@ rec = {"round": k,
        "chosen": start["effect"],
        "root": {"group": root["group"], "x1": root["x1"], "x2": root["x2"]},
        "start": start, "anchor": anchor, "damped": None, "residual_here": decision["verdict"],
-       "added": None, "clamped": [], "stopped": None}
+       "added": None, "clamped": [], "held": [], "stopped": None}
 cand = next((c for c in d["candidates"] if c["parameter"] == start["effect"]), None) \
     if start["effect"] else None
 if k == 1 and not decision["chosen"]:
@@ -122,7 +129,18 @@ if rec["damped"]:
               "rolling_friction": {"change_se": se["rolling_friction_se"]},
               name: {"change_se": se["theta_se"]}}
 elif rec["stopped"] is None:
-    change = {q["parameter"]: q for q in cand["augmented"]["parameters"]}
+    step = cand.get("augmented_in_box") or cand["augmented"]
+    change = {q["parameter"]: q for q in step["parameters"]}
+    rec["step"] = "in the design box" if "augmented_in_box" in cand else "unbounded"
+    box = step.get("box")
+    for q in step["parameters"]:
+        if q.get("at_bound"):
+            c = ["static_friction", "rolling_friction"].index(q["parameter"])
+            rec["held"].append({"parameter": q["parameter"], "bound": q["at_bound"],
+                                "value": box[2 * c + (q["at_bound"] == "upper")],
+                                "unbounded_change": next(
+                                    u["change"] for u in cand["augmented"]["parameters"]
+                                    if u["parameter"] == q["parameter"])})
     name = start["effect"]
     x1 = start["x1"] + change["static_friction"]["change"]
     x2 = start["x2"] + change["rolling_friction"]["change"]
@@ -155,5 +173,8 @@ with atomic_output(snakemake.output.design) as f:
     w.writeheader()
     w.writerows(points)
 how = rec["stopped"] or (f"{rec['damped']['why']}: half the step" if rec["damped"] else "moved")
+if rec["held"]:
+    how += "; held in the design box at " + ", ".join(
+        f"{h['parameter']} = {h['value']:.4g}" for h in rec["held"])
 job.log(f"round {k}: {how}; {decision['verdict']}; {len(points)} runs")
 job.finish()
