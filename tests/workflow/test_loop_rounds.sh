@@ -140,6 +140,25 @@ for scenario in worse better; do
       || fail "loop rounds checks ($scenario)" "the check script failed: $(tail -2 <<<"$checks")"
   fi
 done
+# A run kept from another point under the same id must stop the round's table, not be read as
+# this round's: round 1's runs made up with the seeds of the design, then one with another.
+/usr/bin/python3 - "$LOOP" "$T/results/tiny" <<'PY'
+import csv, json, os, sys
+loop, results = sys.argv[1:]
+for i, p in enumerate(csv.DictReader(open(f"{loop}/round1/design.csv"))):
+    d = f"{results}/after/{p['run_id']}"
+    os.makedirs(d, exist_ok=True)
+    json.dump({"seed": int(p["seed"]) + (1 if i == 0 else 0)}, open(f"{d}/run.json", "w"))
+    json.dump({"observables": {"angle": {"value": 30.0}}}, open(f"{d}/measurement.json", "w"))
+PY
+out=$("$SNAKEMAKE" "$LOOP/round1/runs.csv" --cores 1 --allowed-rules round_runs --forcerun round_runs \
+  --configfile config/smoke.yaml config/loop_smoke.yaml "$WORK/test.yaml" "$T/rounds.yaml" 2>&1); rc=$?
+if [ $rc -ne 0 ] && grep -q "run.json: field 'seed'" <<<"$out" && grep -q "stale run" <<<"$out"; then
+  pass "loop rounds: a run made with another seed under the same id stops the round's table"
+else
+  fail "loop rounds: a run made with another seed under the same id stops the round's table" \
+    "rc=$rc: $(grep -m2 -i 'seed\|error' <<<"$out" | tr '\n' ' ')"
+fi
 # One more round allowed on the same folder: only round 3 is new (the others stay, runs and all).
 printf 'results: %s/results\nloop:\n  rounds: 3\n' "$T" > "$T/rounds.yaml"
 plan=$("$SNAKEMAKE" "$LOOP/summary.json" -n --cores 1 --allowed-rules recalibrate loop_rounds loop_errors \

@@ -10,6 +10,7 @@ import statistics
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
+from design_points import made_as_designed  # noqa: E402
 from provenance import Job, atomic_output  # noqa: E402
 
 job = Job(snakemake)
@@ -28,6 +29,7 @@ runs = []
 for point, path in zip(design, snakemake.input.measurements):
     if f"/{point['run_id']}/" not in path:
         sys.exit(f"verification design and measurement {path} disagree at {point['run_id']}")
+    made_as_designed(point, path, "collect_verification")
     with open(path) as f:
         value = json.load(f)["observables"][p.response]["value"]
     runs.append({**point, p.response: value})

@@ -2,8 +2,13 @@
 
 A run id names the container, the two factors and the replicate, so it is stable across
 invocations and readable in a file listing: ``aluminium_cylinder-s0.300-r0.050-2``.
-A verification run is ``<container>-root<g>-<replicate>`` with g the root group's number in
-roots.json.
+A verification run is ``<container>-root<g>-<tag>-<replicate>`` with g the root group's number
+in roots.json and tag ``point_tag`` of its point. The runs that checkpoints lay out
+(verification, the loop's) carry their point in their id because their params are read from a
+checkpoint's table: when an analysis change moves a root or a recalibration round, Snakemake
+7.21 does not always re-evaluate the params of runs laid out by a checkpoint downstream of
+another (the second round's runs kept the first method's points: docs/workflow.md), so the same
+id must never name two points.
 
 The seed is a pure function of what the run is:
     seed = first 31 bits of SHA-256("<variety>|<container>|<mu_s:.6f>|<mu_r:.6f>|<replicate>")
@@ -11,6 +16,8 @@ so adding replicates or levels never changes an existing run's seed, and two run
 only if they are the same run.
 """
 import hashlib
+import json
+import os
 
 FIELDS = ["run_id", "stage", "container", "static_friction", "rolling_friction", "replicate",
           "seed", "root_group"]
@@ -19,6 +26,12 @@ FIELDS = ["run_id", "stage", "container", "static_friction", "rolling_friction",
 def seed_for(variety, container, static_friction, rolling_friction, replicate):
     key = f"{variety}|{container}|{static_friction:.6f}|{rolling_friction:.6f}|{replicate}"
     return int.from_bytes(hashlib.sha256(key.encode()).digest()[:4], "big") & 0x7FFFFFFF
+
+
+def point_tag(static_friction, rolling_friction, effects=""):
+    """8 hex digits of SHA-256 of a run's point (mu_s, mu_r to 17 digits, and its effects)."""
+    key = f"{static_friction!r}|{rolling_friction!r}|{effects}"
+    return hashlib.sha256(key.encode()).hexdigest()[:8]
 
 
 def design_points(variety, design):
@@ -50,7 +63,8 @@ def verify_points(variety, roots, containers, replicates):
         for container in containers:
             for rep in range(1, replicates + 1):
                 points.append({
-                    "run_id": f"{container}-root{g}-{rep}",
+                    "run_id": f"{container}-root{g}-"
+                              f"{point_tag(float(root['x1']), float(root['x2']))}-{rep}",
                     "stage": "verify",
                     "container": container,
                     "static_friction": float(root["x1"]),
@@ -60,3 +74,15 @@ def verify_points(variety, roots, containers, replicates):
                     "root_group": g,
                 })
     return points
+
+
+def made_as_designed(point, measurement_path, rule):
+    """Stops the job when the run beside ``measurement_path`` was not made with the design's
+    seed: a run kept from another point under the same id would be read as this one."""
+    run_file = os.path.join(os.path.dirname(measurement_path), "run.json")
+    with open(run_file) as f:
+        seed = json.load(f).get("seed")
+    if seed != int(point["seed"]):
+        raise SystemExit(f"{rule}: {run_file}: field 'seed': {seed}, but the design gives run "
+                         f"{point['run_id']} seed {point['seed']}: a stale run; remove its "
+                         "folder and run the workflow again")

@@ -3,16 +3,17 @@
 Sensitivity runs (stage "loop") sit at the root the loop works at, one parameter stepped at a
 time, each paired with a verification run of that root by sharing its seed (common random
 numbers: the pair differs only by the step, so the difference is the sensitivity, not the
-scatter between seeds). Run ids: ``<container>-root<g>-<parameter>-<replicate>``.
+scatter between seeds). Run ids: ``<container>-root<g>-<parameter>-<tag>-<replicate>``, tag
+``point_tag`` of the run's point (design_points.py says why).
 
 Runs after recalibration (stage "after") sit at the point that round ``k`` of recalibration
 reached, with the chosen effect on. They are a fresh check, so their seeds are new:
 ``seed_for`` of the container with an "after<k>" suffix. Run ids:
-``<container>-after<k>-<replicate>``.
+``<container>-after<k>-<tag>-<replicate>``.
 
 ``effects`` is the run's ``repose prepare --effect`` list as "name=value" joined by ";".
 """
-from design_points import seed_for
+from design_points import point_tag, seed_for
 
 LOOP_FIELDS = ["run_id", "stage", "container", "static_friction", "rolling_friction",
                "replicate", "seed", "root_group", "parameter", "delta", "effects"]
@@ -35,7 +36,8 @@ def sensitivity_points(variety, root, containers, pairs, steps, candidates):
                 else:
                     effects = f"{name}={delta!r}"
                 points.append({
-                    "run_id": f"{container}-root{root['group']}-{name}-{rep}",
+                    "run_id": f"{container}-root{root['group']}-{name}-"
+                              f"{point_tag(x1, x2, effects)}-{rep}",
                     "stage": "loop", "container": container,
                     "static_friction": x1, "rolling_friction": x2, "replicate": rep,
                     "seed": seed, "root_group": root["group"], "parameter": name,
@@ -50,7 +52,9 @@ def after_points(variety, point, containers, replicates, round_):
     for container in containers:
         for rep in range(1, replicates + 1):
             points.append({
-                "run_id": f"{container}-after{round_}-{rep}", "stage": "after",
+                "run_id": f"{container}-after{round_}-"
+                          f"{point_tag(point['x1'], point['x2'], point['effects'])}-{rep}",
+                "stage": "after",
                 "container": container,
                 "static_friction": point["x1"], "rolling_friction": point["x2"],
                 "replicate": rep, "seed": seed_for(variety, f"{container}|after{round_}",
@@ -77,9 +81,10 @@ def synthetic_points(variety, case, containers):
 def after_round(run_id):
     """The recalibration round of an "after" run id."""
     import re
-    m = re.search(r"-after(\d+)-\d+$", run_id)
+    m = re.search(r"-after(\d+)-[0-9a-f]{8}-\d+$", run_id)
     if not m:
-        raise ValueError(f"'{run_id}' is not an after-run id (<container>-after<k>-<replicate>)")
+        raise ValueError(f"'{run_id}' is not an after-run id "
+                         "(<container>-after<k>-<tag>-<replicate>)")
     return int(m.group(1))
 
 

@@ -6,6 +6,7 @@ import json
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
+from design_points import made_as_designed  # noqa: E402
 from loop_points import read_points  # noqa: E402
 from provenance import Job, atomic_output  # noqa: E402
 
@@ -24,6 +25,7 @@ def rows_of(points, files):
     for point, path in zip(points, files):
         if f"/{point['run_id']}/" not in path:
             sys.exit(f"loop_tables: run {point['run_id']} and file {path} disagree")
+        made_as_designed(point, path, "loop_tables")
         out.append((point, observables(path)))
     return out
 

@@ -6,6 +6,7 @@ import json
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
+from design_points import made_as_designed  # noqa: E402
 from loop_points import read_points  # noqa: E402
 from provenance import Job, atomic_output  # noqa: E402
 
@@ -14,6 +15,7 @@ rows = []
 for point, path in zip(read_points(snakemake.input.design), snakemake.input.measurements):
     if f"/{point['run_id']}/" not in path:
         sys.exit(f"round_runs: run {point['run_id']} and file {path} disagree")
+    made_as_designed(point, path, "round_runs")
     with open(path) as f:
         rows.append((point, {k: v["value"] for k, v in json.load(f)["observables"].items()}))
 names = sorted({k for _, obs in rows for k in obs})
