@@ -79,9 +79,11 @@ def synthetic_points(variety, case, containers):
 
 
 def after_round(run_id):
-    """The recalibration round of an "after" run id."""
+    """The recalibration round of an "after" run id. Ids without a tag (made before 517869c)
+    are read too: a results folder of that time names them in its round tables until its rounds
+    are remade, and Snakemake looks them up while it plans."""
     import re
-    m = re.search(r"-after(\d+)-[0-9a-f]{8}-\d+$", run_id)
+    m = re.search(r"-after(\d+)-(?:[0-9a-f]{8}-)?\d+$", run_id)
     if not m:
         raise ValueError(f"'{run_id}' is not an after-run id "
                          "(<container>-after<k>-<tag>-<replicate>)")
