@@ -13,14 +13,14 @@ out=$(cd workflow/scripts && /usr/bin/python3 - <<'PY' 2>&1
 from report_loop import loop_section
 
 
-def section(kind, outcome, x1=0.4999999996, x2=0.0446):
+def section(kind, outcome, x1=0.4999999996, x2=0.0446, rounds=()):
     gate = {"value": 15.6, "dof": 6, "p": 0.14}
     d = {"decision": {"outcome": outcome, "verdict": "made up", "candidate_threshold": 0.0167},
          "residuals": [], "chi_square": {"at_root": {"value": 32.0, "dof": 8, "p": 9e-5},
                                          "after_refit": gate},
          "base_refit": {"aic": 19.6, "method": "linear"}, "calibration": [], "error_split": [],
          "candidates": []}
-    s = {"root": {"group": 3, "x1": x1, "x2": x2}, "added": None, "rounds": [],
+    s = {"root": {"group": 3, "x1": x1, "x2": x2}, "added": None, "rounds": list(rounds),
          "outcome": outcome, "clamped": None,
          "held_out_rms_normalised_error": {"before": 4.754, "after": 4.754, "ratio": 1.0}}
     roots = {"design_box": {"x1": [0.1, 0.5], "x2": [0.01, 0.09]},
@@ -34,6 +34,13 @@ design_edge = section("closest admissible point", "residual within noise", 0.3, 
 inside = section("closest admissible point", "residual within noise", 0.3397, 0.0475)
 root = section("root", "residual within noise")
 chosen = section("closest admissible point", "effect chosen")
+# A round whose step was held in the box says so in the rounds table, with the unbounded step.
+held = section("root", "effect chosen", 0.244, 0.048, rounds=[{
+    "round": 1, "start": {"x1": 0.244, "x2": 0.048, "theta": 0.0},
+    "added": {"static_friction": 0.383, "rolling_friction": 0.01, "theta": 0.272},
+    "chi_square_of_runs": 11.8, "held_out_rms_normalised_error": 1.22, "kept": True,
+    "stopped": None, "damped": None, "held": [{"parameter": "rolling_friction", "bound": "lower",
+                                               "value": 0.01, "unbounded_change": -0.2656}]}])
 print("edge:", "Weak evidence" in edge and "off by 4.75 measured sds" in edge
       and "μs at the design's upper bound 0.5 (the limit the material allows):" in edge
       and "beyond what the material allows are themselves a sign" in edge and "Extend" not in edge,
@@ -41,10 +48,11 @@ print("edge:", "Weak evidence" in edge and "off by 4.75 measured sds" in edge
       and "Extend the design to μr above 0.09, or measure" in design_edge
       and "material allows" not in design_edge,
       "inside:", "Weak evidence" in inside, "root:", "Weak evidence" in root,
-      "chosen:", "Weak evidence" in chosen)
+      "chosen:", "Weak evidence" in chosen,
+      "held:", "held at μr = 0.01 (unbounded step: -0.266)" in held)
 PY
 )
-[ "$out" = "edge: True design edge: True inside: False root: False chosen: False" ] \
-  && pass "report: 'within noise' at the design box's edge is weak evidence: at mu_s 0.5, the material's limit, a sign of a missing effect; at mu_r 0.09, extend the design; nothing inside the box, at a root, or with an effect chosen" \
+[ "$out" = "edge: True design edge: True inside: False root: False chosen: False held: True" ] \
+  && pass "report: 'within noise' at the design box's edge is weak evidence: at mu_s 0.5, the material's limit, a sign of a missing effect; at mu_r 0.09, extend the design; nothing inside the box, at a root, or with an effect chosen; a round held in the box says so" \
   || fail "report: weak evidence at the box's edge" "$out"
 finish

@@ -80,8 +80,12 @@ def made_as_designed(point, measurement_path, rule):
     """Stops the job when the run beside ``measurement_path`` was not made with the design's
     seed: a run kept from another point under the same id would be read as this one."""
     run_file = os.path.join(os.path.dirname(measurement_path), "run.json")
-    with open(run_file) as f:
-        seed = json.load(f).get("seed")
+    try:
+        with open(run_file) as f:
+            seed = json.load(f).get("seed")
+    except (OSError, ValueError) as e:
+        raise SystemExit(f"{rule}: {run_file}: not readable JSON ({e}): remove the run's folder "
+                         "and run the workflow again")
     if seed != int(point["seed"]):
         raise SystemExit(f"{rule}: {run_file}: field 'seed': {seed}, but the design gives run "
                          f"{point['run_id']} seed {point['seed']}: a stale run; remove its "
