@@ -10,15 +10,19 @@ namespace {
 
 constexpr const char* usage =
     "usage: repose measure RESULT.h5 --config MEASURE.json [--out MEASUREMENT.json]\n"
-    "                      [--group final]\n\n"
+    "                      [--group final] [--partial]\n\n"
     "Measures the heap in RESULT.h5 (group /final; /release for fill height and bulk density)\n"
     "the way MEASURE.json says (a measurement block, or a container file with a \"measure\"\n"
     "member; see docs/measurement.md) and writes the observables, the profiles and the fits as\n"
     "JSON to --out, or to standard output. Exit 2 when an input is missing or the heap cannot be\n"
-    "measured (empty slice, flat bed).\n";
+    "measured (empty slice, flat bed). --partial: a flank, slice or averaged profile that cannot\n"
+    "be measured leaves out its observables (listed with the reason under \"unmeasured\") "
+    "instead;\n"
+    "the slice angle needs all its flanks. For sensitivity probes, not for calibration runs.\n";
 
 int run_measure(const std::vector<std::string>& args) {
   std::string result, config, out, group = "final";
+  auto unmeasurable = repose::measure::Unmeasurable::stop;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> std::string {
@@ -34,6 +38,8 @@ int run_measure(const std::vector<std::string>& args) {
       out = value();
     } else if (a == "--group") {
       group = value();
+    } else if (a == "--partial") {
+      unmeasurable = repose::measure::Unmeasurable::leave_out;
     } else if (!a.empty() && a[0] == '-') {
       throw repose::InputError("", a, "unknown option\n" + std::string(usage));
     } else if (result.empty()) {
@@ -46,7 +52,7 @@ int run_measure(const std::vector<std::string>& args) {
   if (config.empty()) throw repose::InputError("", "--config", "missing\n" + std::string(usage));
 
   const auto cfg = repose::measure::read_measure_config(config);
-  const auto m = repose::measure::measure_file(result, cfg, group);
+  const auto m = repose::measure::measure_file(result, cfg, group, unmeasurable);
   auto j = repose::measure::to_json(m);
   j["source"] = {{"file", result}, {"group", group}, {"config_file", config}};
   j["config"] = cfg.to_json();

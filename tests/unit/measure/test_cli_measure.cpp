@@ -140,3 +140,31 @@ TEST_CASE("repose measure: a flat bed exits 2 with the reason", "[measure][cli]"
   CHECK(message.find("no flank") != std::string::npos);
   CHECK(message.find(h5.string()) != std::string::npos);
 }
+
+TEST_CASE(
+    "repose measure --partial: a flat bed leaves out every slice angle, names each flank "
+    "and why, and keeps the heights",
+    "[measure][cli]") {
+  const auto dir = scratch_dir();
+  const auto h5 = dir / "flat.h5", out = dir / "partial.json", err = dir / "err.txt";
+  const auto bed = synthetic::rough_flat_bed(0.03, -0.1, 0.1, -0.1, 0.1, 4000, 3);
+  write_state_file(h5, single_sphere_contents(bed.centres, bed.radii, 1180));
+  const auto config = dir / "cone.json";
+  std::ofstream(config) << R"({"method": "cone"})";
+  REQUIRE(run(h5.string() + " --config " + config.string() + " --partial --out " + out.string(),
+              err) == 0);
+  const auto j = nlohmann::json::parse(slurp(out));
+  // (The azimuth average of this square bed does fall at its corners: it is kept as measured.)
+  for (const char* name : {"angle", "angle_x1", "angle_x2", "angle_y1", "angle_y2"})
+    CHECK(!j["observables"].contains(name));
+  CHECK(j["observables"]["heap_height"]["value"].get<double>() == Approx(0.03).margin(0.006));
+  std::vector<std::string> fields;
+  for (const auto& u : j["unmeasured"]) {
+    fields.push_back(u["field"]);
+    CHECK(u["reason"].get<std::string>().find("no flank") != std::string::npos);
+  }
+  CHECK(fields == std::vector<std::string>{"x-", "x+", "y-", "y+"});
+  // The profiles refused are kept for the figure, marked as not fitted.
+  REQUIRE(j["flanks"].size() == 4);
+  for (const auto& f : j["flanks"]) CHECK(f["fitted"] == false);
+}

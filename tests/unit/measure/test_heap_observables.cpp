@@ -156,3 +156,46 @@ TEST_CASE("a slope that runs into the far wall is fitted up to the wall margin",
   CHECK(std::abs(f.angle_deg - 22) < 1.5);  // a 100 mm box: ~0.3-0.6 degree scatter
   CHECK(m.at("discharged_fraction").value > 0.3);
 }
+
+TEST_CASE(
+    "a partial measurement leaves out what a flank that cannot be measured carries, and "
+    "only that",
+    "[measure]") {
+  const auto cone = synthetic::rough_cone(25, 0.045, 0.012, 8000, 7);
+  // The y- flank cut away: no sphere reaches the y slice's slab (|x| <= 10 mm) beyond y = -3 mm.
+  synthetic::SphereCloud cut;
+  for (std::size_t i = 0; i < cone.radii.size(); ++i) {
+    const auto& p = cone.centres[i];
+    if (p.y() < -0.003 && std::abs(p.x()) < 0.016) continue;
+    cut.centres.push_back(p);
+    cut.radii.push_back(cone.radii[i]);
+  }
+  const auto full = measure_state(synthetic::as_state(cone), nullptr, cylinder_config());
+  const auto state = synthetic::as_state(cut);
+  CHECK_THROWS_WITH(measure_state(state, nullptr, cylinder_config()), Catch::Contains("y-"));
+
+  const auto m = measure_state(state, nullptr, cylinder_config(), Unmeasurable::leave_out);
+  REQUIRE(m.unmeasured.size() == 1);
+  CHECK(m.unmeasured[0].field == "y-");
+  CHECK(m.unmeasured[0].observables == std::vector<std::string>{"angle", "angle_y1"});
+  CHECK(!m.unmeasured[0].reason.empty());
+  CHECK(!m.unmeasured[0].profile.empty());  // kept, so the figure can show what was refused
+  // The slice angle is the mean of all four flanks: with one missing there is none.
+  CHECK_THROWS_AS(m.at("angle"), std::out_of_range);
+  CHECK_THROWS_AS(m.at("angle_y1"), std::out_of_range);
+  REQUIRE(m.flanks.size() == 3);
+  for (const char* name : {"angle_x1", "angle_x2", "angle_y2"})
+    CHECK(m.at(name).value == Approx(full.at(name).value).margin(0.5));
+  for (const char* name : {"cone_angle", "heap_height", "heap_base_radius"})
+    CHECK_NOTHROW(m.at(name));
+
+  // Without the cut nothing is left out, and the two modes agree exactly.
+  const auto whole =
+      measure_state(synthetic::as_state(cone), nullptr, cylinder_config(), Unmeasurable::leave_out);
+  CHECK(whole.unmeasured.empty());
+  REQUIRE(whole.observables.size() == full.observables.size());
+  for (std::size_t i = 0; i < full.observables.size(); ++i) {
+    CHECK(whole.observables[i].name == full.observables[i].name);
+    CHECK(whole.observables[i].value == full.observables[i].value);
+  }
+}
