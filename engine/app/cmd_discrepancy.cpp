@@ -161,7 +161,7 @@ std::optional<SensitivitySplit> sensitivities(const std::optional<std::string>& 
                                              name));
       }
     }
-    split.candidates.push_back(std::move(s));
+    split.add_candidate(std::move(s));
   }
   return split;
 }
@@ -282,6 +282,11 @@ int run_discrepancy(const std::vector<std::string>& args) {
   doc["engine_version"] = repose::engine_version();
   repose::write_text_atomically(out, doc.dump(2) + "\n");
   fmt::print("{}\n", report.decision.verdict);
+  if (report.sensitivities) {
+    for (const auto& s : report.sensitivities->unmeasured)
+      fmt::print("candidate '{}' not scored, its probes fell short: {}\n", s.parameter,
+                 s.too_few_pairs->what());
+  }
   return 0;
 }
 

@@ -295,6 +295,19 @@ json to_json(const DiscrepancyReport& report) {
     }
     candidates.push_back(entry);
   }
+  // Candidates whose probes left an observable with fewer than two pairs: no sensitivity, so no
+  // score; the pairs per observable (in the residuals' order) say where the probes fell short.
+  json unmeasured = json::array();
+  if (report.sensitivities) {
+    for (const auto& s : report.sensitivities->unmeasured) {
+      json pairs = json::array();
+      for (Eigen::Index i = 0; i < s.pairs.size(); ++i) pairs.push_back(s.pairs[i]);
+      unmeasured.push_back({{"parameter", s.parameter},
+                            {"delta", s.delta},
+                            {"pairs", pairs},
+                            {"reason", s.too_few_pairs->what()}});
+    }
+  }
   json splits = json::array();
   for (const auto& s : report.error_splits) splits.push_back(split_json(s));
   const auto& d = report.decision;
@@ -318,6 +331,7 @@ json to_json(const DiscrepancyReport& report) {
           {"calibration", calibration_json},
           {"base_refit", base_refit},
           {"candidates", candidates},
+          {"unmeasured_candidates", unmeasured},
           {"decision",
            {{"outcome", outcome_name(d.outcome)},
             {"alpha", d.alpha},

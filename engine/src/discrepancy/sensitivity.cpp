@@ -97,8 +97,13 @@ std::vector<Sensitivity> finite_difference_sensitivities(const RunTable& runs,
   std::vector<Sensitivity> out;
   const int n = static_cast<int>(keys.size());
   for (const auto& p : parameters) {
-    Sensitivity s{p, checked_delta(runs, p, base), Eigen::VectorXd::Zero(n),
-                  Eigen::VectorXd::Zero(n), Eigen::VectorXi::Zero(n)};
+    Sensitivity s{p,
+                  checked_delta(runs, p, base),
+                  Eigen::VectorXd::Zero(n),
+                  Eigen::VectorXd::Zero(n),
+                  Eigen::VectorXi::Zero(n),
+                  kFiniteDifferenceMethod,
+                  std::nullopt};
     for (int i = 0; i < n; ++i) {
       std::vector<double> diffs;
       for (const auto& row : runs.rows) {
@@ -109,11 +114,16 @@ std::vector<Sensitivity> finite_difference_sensitivities(const RunTable& runs,
         if (v != row.values.end() && v0 != b.values.end()) diffs.push_back(v->second - v0->second);
       }
       if (diffs.size() < 2) {
-        throw InputError(runs.source, keys[i].observable,
-                         fmt::format("parameter '{}', container '{}': {} common-seed pair(s) with "
-                                     "this observable; at least two are needed for the "
-                                     "sensitivity's standard error",
-                                     p, keys[i].container, diffs.size()));
+        if (!s.too_few_pairs) {
+          s.too_few_pairs = InputError(
+              runs.source, keys[i].observable,
+              fmt::format("parameter '{}', container '{}': {} common-seed pair(s) with this "
+                          "observable; at least two are needed for the sensitivity's standard "
+                          "error",
+                          p, keys[i].container, diffs.size()));
+        }
+        s.pairs[i] = static_cast<int>(diffs.size());
+        continue;
       }
       const auto st = sample_stats(diffs);
       s.change[i] = st.mean;
@@ -136,14 +146,19 @@ SensitivitySplit split_calibration(const std::vector<Sensitivity>& all,
       throw InputError(source, "parameter",
                        fmt::format("no rows for calibration parameter '{}'", name));
     }
+    if (found->too_few_pairs) throw *found->too_few_pairs;
     split.calibration.push_back(*found);
   }
   for (const auto& s : all) {
     bool calibration = false;
     for (const auto& name : calibration_names) calibration = calibration || s.parameter == name;
-    if (!calibration) split.candidates.push_back(s);
+    if (!calibration) split.add_candidate(s);
   }
   return split;
+}
+
+void SensitivitySplit::add_candidate(Sensitivity s) {
+  (s.too_few_pairs ? unmeasured : candidates).push_back(std::move(s));
 }
 
 Eigen::MatrixXd as_matrix(const std::vector<Sensitivity>& columns) {

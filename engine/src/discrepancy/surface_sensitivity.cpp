@@ -68,7 +68,8 @@ std::vector<Sensitivity> surface_sensitivities(const std::vector<ObservableKey>&
                   Eigen::VectorXd::Zero(n),
                   Eigen::VectorXd::Zero(n),
                   Eigen::VectorXi::Zero(n),
-                  kSurfaceMethod};
+                  kSurfaceMethod,
+                  std::nullopt};
     const auto d = basis_derivative(k, root[0], root[1]);
     for (Eigen::Index i = 0; i < n; ++i) {
       const auto& surface = surface_for(keys[i], surfaces, option).surface;

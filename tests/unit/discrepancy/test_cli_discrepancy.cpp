@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -316,6 +317,76 @@ TEST_CASE("repose discrepancy --step-box holds the step's mu_s, mu_r inside the 
   const auto no_root = w.repose(write_known_case(w) + " --step-box 0.1,0.5,0.01,0.09");
   CHECK(no_root.exit_code == 2);
   CHECK(no_root.err.find("field '--step-box'") != std::string::npos);
+}
+
+// The sensitivity table with the `observable` cell (column `column`) of `parameter`'s rows for
+// `container` and the given replicates left blank, as a probe measured with --partial leaves it.
+std::string blank_cells(const std::string& table, const std::string& parameter,
+                        const std::string& container, std::vector<int> replicates, int column) {
+  std::string out, line;
+  std::istringstream in(table);
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells(1);  // split by hand: getline drops a trailing blank cell
+    for (const char ch : line) {
+      if (ch == ',')
+        cells.emplace_back();
+      else
+        cells.back().push_back(ch);
+    }
+    if (cells.size() > 3 && cells[0] == parameter && cells[2] == container) {
+      for (const int k : replicates)
+        if (cells[3] == std::to_string(k)) cells[static_cast<std::size_t>(column)] = "";
+    }
+    for (std::size_t c = 0; c < cells.size(); ++c) out += (c ? "," : "") + cells[c];
+    out += "\n";
+  }
+  return out;
+}
+
+TEST_CASE(
+    "repose discrepancy: a candidate whose probes left an observable unmeasured is "
+    "reported, not scored; a calibration parameter's is an error",
+    "[discrepancy][cli]") {
+  cli::Workdir w("unmeasured");
+  const auto command = write_known_case(w);
+  // Column 5 is the angle: two of size_std's three cylinder probes could not measure it.
+  w.write("sens.csv", blank_cells(sens_csv(), "size_std", "aluminium_cylinder", {1, 2}, 5));
+  const auto run = w.repose(command);
+  INFO(run.err);
+  REQUIRE(run.exit_code == 0);
+  const json d = json::parse(w.read("d.json"));
+  REQUIRE(d["candidates"].size() == 1);
+  CHECK(d["candidates"][0]["parameter"] == "cohesion");
+  REQUIRE(d["unmeasured_candidates"].size() == 1);
+  const auto& u = d["unmeasured_candidates"][0];
+  CHECK(u["parameter"] == "size_std");
+  CHECK(u["delta"].get<double>() == Approx(0.05));
+  CHECK(u["pairs"] == json::parse("[3, 3, 3, 1, 3, 3]"));  // the cylinder's angle is 4th
+  const std::string reason = u["reason"];
+  CHECK(reason.find("sens.csv") != std::string::npos);
+  CHECK(reason.find("field 'angle'") != std::string::npos);
+  CHECK(reason.find("1 common-seed pair(s)") != std::string::npos);
+  CHECK(run.out.find("candidate 'size_std' not scored") != std::string::npos);
+  // The decision is the one candidate's: the same effect and strength, tested against alpha / 1.
+  CHECK(d["decision"]["chosen"] == "cohesion");
+  CHECK(d["decision"]["strength"].get<double>() == Approx(kTheta * 100).epsilon(1e-9));
+  CHECK(d["decision"]["candidate_threshold"].get<double>() == Approx(0.05));
+  // One blank of three leaves two pairs: still measured.
+  w.write("sens.csv", blank_cells(sens_csv(), "size_std", "aluminium_cylinder", {2}, 5));
+  REQUIRE(w.repose(command).exit_code == 0);
+  const json two = json::parse(w.read("d.json"));
+  CHECK(two["candidates"].size() == 2);
+  CHECK(two["unmeasured_candidates"].empty());
+  CHECK(two["candidates"][1]["pairs"][3] == 2);
+
+  // Without mu_s's sensitivity there is nothing to refit: an error naming file and field.
+  w.write("sens.csv",
+          blank_cells(sens_csv(), "static_friction", "acrylic_box", {1, 3}, 6));  // heap_height
+  const auto refused = w.repose(command);
+  CHECK(refused.exit_code == 2);
+  CHECK(refused.err.find("sens.csv") != std::string::npos);
+  CHECK(refused.err.find("field 'heap_height'") != std::string::npos);
+  CHECK(refused.err.find("'static_friction'") != std::string::npos);
 }
 
 TEST_CASE("repose discrepancy rejects bad input naming the file and the field",

@@ -5,6 +5,7 @@
 // derivative: for a candidate effect the step is a plausible strength of the effect, so s_k is
 // "what a plausible effect would do".
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 
 #include "repose/discrepancy/residual.hpp"
 #include "repose/discrepancy/run_table.hpp"
+#include "repose/error.hpp"
 
 namespace repose::discrepancy {
 
@@ -26,6 +28,10 @@ struct Sensitivity {
   Eigen::VectorXd standard_error;
   Eigen::VectorXi pairs;
   std::string method = kFiniteDifferenceMethod;
+  // Set when an observable of the residual has fewer than two common-seed pairs (a probe's
+  // measurement left it out, `repose measure --partial`): the sensitivity is unknown, and
+  // `change` holds nothing for that observable. The InputError it would be, kept.
+  std::optional<InputError> too_few_pairs;
 
   // A component is unresolved when |change| < 2 SE: the finite difference cannot tell it from
   // zero at about 95 % (with 1 SE a truly zero sensitivity would pass as resolved one time in
@@ -37,18 +43,24 @@ struct Sensitivity {
 // One sensitivity per parameter other than "base", in order of first appearance. Throws
 // InputError naming the file and the field when: there are no base rows for a container that
 // a parameter was run in; base rows have a nonzero delta or repeat a (container, replicate);
-// a parameter's delta is zero or not the same on every row; a perturbed row has no base row
-// with its (container, replicate) or its seed differs from that base row's; or an observable
-// of the residual has fewer than two common-seed pairs for a parameter.
+// a parameter's delta is zero or not the same on every row; or a perturbed row has no base row
+// with its (container, replicate) or its seed differs from that base row's. An observable of
+// the residual with fewer than two common-seed pairs for a parameter sets its too_few_pairs.
 std::vector<Sensitivity> finite_difference_sensitivities(const RunTable& runs,
                                                          const std::vector<ObservableKey>& keys);
 
 struct SensitivitySplit {
   std::vector<Sensitivity> calibration;  // in the order of the names asked for
   std::vector<Sensitivity> candidates;   // everything else, in file order
+  // Candidates whose sensitivity is unknown (too_few_pairs): not scored, not counted among the
+  // candidates tested, and reported as such rather than guessed.
+  std::vector<Sensitivity> unmeasured;
+  // A candidate goes to `candidates` or, without enough pairs, to `unmeasured`.
+  void add_candidate(Sensitivity s);
 };
 
-// Throws InputError naming `source` when a calibration parameter has no rows.
+// Throws InputError naming `source` when a calibration parameter has no rows, and a calibration
+// parameter's too_few_pairs: without mu_s, mu_r's sensitivities nothing can be refitted.
 SensitivitySplit split_calibration(const std::vector<Sensitivity>& all,
                                    const std::vector<std::string>& calibration_names,
                                    const std::string& source);
