@@ -13,13 +13,13 @@ out=$(cd workflow/scripts && /usr/bin/python3 - <<'PY' 2>&1
 from report_loop import loop_section
 
 
-def section(kind, outcome, x1=0.4999999996, x2=0.0446, rounds=()):
+def section(kind, outcome, x1=0.4999999996, x2=0.0446, rounds=(), unmeasured=()):
     gate = {"value": 15.6, "dof": 6, "p": 0.14}
     d = {"decision": {"outcome": outcome, "verdict": "made up", "candidate_threshold": 0.0167},
          "residuals": [], "chi_square": {"at_root": {"value": 32.0, "dof": 8, "p": 9e-5},
                                          "after_refit": gate},
          "base_refit": {"aic": 19.6, "method": "linear"}, "calibration": [], "error_split": [],
-         "candidates": []}
+         "candidates": [], "unmeasured_candidates": list(unmeasured)}
     s = {"root": {"group": 3, "x1": x1, "x2": x2}, "added": None, "rounds": list(rounds),
          "outcome": outcome, "clamped": None,
          "held_out_rms_normalised_error": {"before": 4.754, "after": 4.754, "ratio": 1.0}}
@@ -41,6 +41,12 @@ held = section("root", "effect chosen", 0.244, 0.048, rounds=[{
     "chi_square_of_runs": 11.8, "held_out_rms_normalised_error": 1.22, "kept": True,
     "stopped": None, "damped": None, "held": [{"parameter": "rolling_friction", "bound": "lower",
                                                "value": 0.01, "unbounded_change": -0.2656}]}])
+# A candidate whose probes could not all be measured is named with the reason, not taken for
+# "no sensitivity runs".
+short = section("root", "residual within noise", 0.3, 0.05, unmeasured=[{
+    "parameter": "cohesion", "delta": 20000.0, "pairs": [2, 1],
+    "reason": "sens.csv: field 'angle': parameter 'cohesion', container 'aluminium_cylinder': "
+              "1 common-seed pair(s) with this observable"}])
 print("edge:", "Weak evidence" in edge and "off by 4.75 measured sds" in edge
       and "μs at the design's upper bound 0.5 (the limit the material allows):" in edge
       and "beyond what the material allows are themselves a sign" in edge and "Extend" not in edge,
@@ -49,10 +55,13 @@ print("edge:", "Weak evidence" in edge and "off by 4.75 measured sds" in edge
       and "material allows" not in design_edge,
       "inside:", "Weak evidence" in inside, "root:", "Weak evidence" in root,
       "chosen:", "Weak evidence" in chosen,
-      "held:", "held at μr = 0.01 (unbounded step: -0.266)" in held)
+      "held:", "held at μr = 0.01 (unbounded step: -0.266)" in held,
+      "unmeasured:", "Not scored, because their probes could not all be measured: cohesion "
+      "(sens.csv: field &#x27;angle&#x27;" in short and "No sensitivity runs" not in short
+      and "Not scored" not in root)
 PY
 )
-[ "$out" = "edge: True design edge: True inside: False root: False chosen: False held: True" ] \
-  && pass "report: 'within noise' at the design box's edge is weak evidence: at mu_s 0.5, the material's limit, a sign of a missing effect; at mu_r 0.09, extend the design; nothing inside the box, at a root, or with an effect chosen; a round held in the box says so" \
+[ "$out" = "edge: True design edge: True inside: False root: False chosen: False held: True unmeasured: True" ] \
+  && pass "report: 'within noise' at the design box's edge is weak evidence: at mu_s 0.5, the material's limit, a sign of a missing effect; at mu_r 0.09, extend the design; nothing inside the box, at a root, or with an effect chosen; a round held in the box says so; a candidate whose probes fell short is named with the reason" \
   || fail "report: weak evidence at the box's edge" "$out"
 finish

@@ -76,6 +76,9 @@ rule measure:
     params:
         engine=ENGINE,
         engine_simulation_sha256=ENGINE_SIMULATION_SHA256,
+        # A loop probe is a model the calibration never saw: a flank it leaves flat is left out
+        # (docs/measurement.md, --partial), and repose discrepancy accounts for the blank cell.
+        partial=lambda wc: wc.stage == "loop",
     log:
         f"{R}/logs/measure/{{stage}}/{{run_id}}.log",
     benchmark:

@@ -1,4 +1,5 @@
-"""Rule measure: `repose measure` with the container's measure block (slice angle etc.)."""
+"""Rule measure: `repose measure` with the container's measure block (slice angle etc.); a loop
+probe with --partial (docs/measurement.md)."""
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
@@ -6,5 +7,6 @@ from provenance import Job  # noqa: E402
 
 job = Job(snakemake)
 job.log.run([snakemake.params.engine, "measure", snakemake.input.result, "--config",
-             snakemake.input.container_config, "--out", snakemake.output.measurement])
+             snakemake.input.container_config, "--out", snakemake.output.measurement]
+            + (["--partial"] if snakemake.params.partial else []))
 job.finish()

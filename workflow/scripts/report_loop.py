@@ -137,7 +137,14 @@ def loop_section(discrepancy, before_after, summary, root_choice, roots):
                  else "from χ²(1)")
               + f"; a pick needs p below α/K = {_p(dec['candidate_threshold'])} and an AIC gain "
                 "of at least 2.</p>")
-    else:
+    unmeasured = d.get("unmeasured_candidates", [])
+    if unmeasured:
+        out.append("<p class=note>Not scored, because their probes could not all be measured: "
+                   + "; ".join(f"{html.escape(u['parameter'])} ({html.escape(u['reason'])})"
+                               for u in unmeasured)
+                   + ". A candidate needs two common-seed pairs on every observable of the "
+                     "residual; one with fewer is not guessed (docs/discrepancy.md).</p>")
+    elif not d["candidates"]:
         out.append("<p class=note>No sensitivity runs: " + html.escape(
             root_choice.get("why_no_sensitivities") or "no candidates were given") + "</p>")
     if s["added"]:

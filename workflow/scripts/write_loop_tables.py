@@ -15,9 +15,16 @@ i = snakemake.input
 pairs = snakemake.params.pairs
 
 
+short = []  # probes measured with --partial that left something out
+
+
 def observables(path):
     with open(path) as f:
-        return {k: v["value"] for k, v in json.load(f)["observables"].items()}
+        m = json.load(f)
+    for u in m.get("unmeasured", []):
+        short.append(f"{path}: {u['field']} ({', '.join(u['observables'])} left blank): "
+                     f"{u['reason']}")
+    return {k: v["value"] for k, v in m["observables"].items()}
 
 
 def rows_of(points, files):
@@ -55,4 +62,6 @@ sens += [([q["parameter"], q["delta"], q["container"], q["replicate"], q["seed"]
 write(snakemake.output.sensitivity, ["parameter", "delta", "container", "replicate", "seed"], sens)
 job.log(f"root group {group}: {len(verify_rows)} verification runs, {len(loop_rows)} sensitivity "
         f"runs, observables {', '.join(names)}")
+for line in short:
+    job.log(f"not measured: {line}")
 job.finish()
