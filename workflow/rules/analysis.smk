@@ -56,8 +56,7 @@ checkpoint solve:
         containers=CONTAINERS,
         observable=config["analysis"]["response"],
         admissible_x1_max=config["analysis"]["admissible_static_friction_max"],
-        design_box=[min(config["design"]["static_friction"]), max(config["design"]["static_friction"]),
-                    min(config["design"]["rolling_friction"]), max(config["design"]["rolling_friction"])],
+        design_box=DESIGN_BOUNDS,
     log:
         f"{R}/logs/solve.log",
     benchmark:

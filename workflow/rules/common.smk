@@ -180,9 +180,11 @@ if ENGINE_SIMULATION_SHA256 == "unknown":
     config_error(["engine"], f"{ENGINE}: `repose version` names no simulation hash; "
                  "rebuild the engine from this checkout")
 DESIGN = design_points(config["variety"], config["design"])
-# The design's range, "a1,b1,a2,b2" for (mu_s, mu_r): where the surfaces were fitted.
-DESIGN_BOX = ",".join(repr(float(bound(config["design"][factor])))
-                      for factor in ("static_friction", "rolling_friction") for bound in (min, max))
+# The design's range [a1, b1, a2, b2] for (mu_s, mu_r), where the surfaces were fitted; and the
+# same as the command line's "a1,b1,a2,b2".
+DESIGN_BOUNDS = [bound(config["design"][factor])
+                 for factor in ("static_friction", "rolling_friction") for bound in (min, max)]
+DESIGN_BOX = ",".join(repr(float(b)) for b in DESIGN_BOUNDS)
 DESIGN_BY_ID = {p["run_id"]: p for p in DESIGN}
 
 

@@ -1,8 +1,6 @@
 # Stage 7: the paper's figures from this run's data, and a self-contained HTML report.
 
 PAPER = "data/paper"
-DESIGN_BOUNDS = [min(config["design"]["static_friction"]), max(config["design"]["static_friction"]),
-              min(config["design"]["rolling_friction"]), max(config["design"]["rolling_friction"])]
 # Paper figure numbers of each figure file (the report's captions use them).
 FIGURES = {
     "verification_acrylic_box": "11",
