@@ -10,9 +10,9 @@
 #include <gsl/gsl_cdf.h>
 #include <nlohmann/json.hpp>
 
-#include "support/cli_workdir.hpp"
 #include "repose/analysis/csv_table.hpp"
 #include "repose/analysis/quadratic_surface.hpp"
+#include "support/cli_workdir.hpp"
 
 using nlohmann::json;
 
