@@ -35,7 +35,8 @@ int audit(const std::vector<std::string>& args) {
     ++counts[repose::audit::kind_name(f.kind)];
   }
   std::string summary;
-  for (const auto& [k, n] : counts) summary += fmt::format("{}{} {}", summary.empty() ? "" : ", ", n, k);
+  for (const auto& [k, n] : counts)
+    summary += fmt::format("{}{} {}", summary.empty() ? "" : ", ", n, k);
   fmt::print("audit {}: {} manifests, {} inputs checked: {}\n", args[0], report.manifests,
              report.inputs_checked, report.clean() ? "all artefacts match" : summary);
   return report.clean() ? 0 : 1;

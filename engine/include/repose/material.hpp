@@ -28,7 +28,7 @@ struct PairCoefficients {
   double beta = 0;    // |ln e| / sqrt(ln^2 e + pi^2), the damping ratio (>= 0)
   double mu_s = 0;
   double mu_r = 0;
-  double cohesion = 0;   // energy density k_c (J/m^3)
+  double cohesion = 0;  // energy density k_c (J/m^3)
 };
 
 class MaterialTable {

@@ -10,9 +10,12 @@ enum class RollingModel {
 };
 inline const char* to_string(RollingModel m) {
   switch (m) {
-    case RollingModel::kCdt: return "cdt";
-    case RollingModel::kEpsd: return "epsd";
-    default: return "constant_torque";
+    case RollingModel::kCdt:
+      return "cdt";
+    case RollingModel::kEpsd:
+      return "epsd";
+    default:
+      return "constant_torque";
   }
 }
 }  // namespace repose

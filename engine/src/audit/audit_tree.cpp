@@ -17,11 +17,16 @@ namespace repose::audit {
 
 const char* kind_name(Kind k) {
   switch (k) {
-    case Kind::missing: return "MISSING";
-    case Kind::changed: return "CHANGED";
-    case Kind::stale: return "STALE";
-    case Kind::untracked: return "UNTRACKED";
-    case Kind::invalid: return "INVALID";
+    case Kind::missing:
+      return "MISSING";
+    case Kind::changed:
+      return "CHANGED";
+    case Kind::stale:
+      return "STALE";
+    case Kind::untracked:
+      return "UNTRACKED";
+    case Kind::invalid:
+      return "INVALID";
   }
   return "?";
 }
@@ -33,10 +38,13 @@ const std::set<std::string> kSkipDirs = {"logs", "benchmarks", ".snakemake"};
 
 bool is_manifest(const fs::path& p) {
   const std::string s = p.filename().string();
-  return s.size() > kSuffix.size() && s.compare(s.size() - kSuffix.size(), kSuffix.size(), kSuffix) == 0;
+  return s.size() > kSuffix.size() &&
+         s.compare(s.size() - kSuffix.size(), kSuffix.size(), kSuffix) == 0;
 }
 
-std::string key_of(const fs::path& p) { return fs::weakly_canonical(p).string(); }
+std::string key_of(const fs::path& p) {
+  return fs::weakly_canonical(p).string();
+}
 
 class Hasher {
  public:
@@ -52,7 +60,9 @@ class Hasher {
   std::map<std::string, std::string> cache_;
 };
 
-std::string short_hash(const std::string& h) { return h.substr(0, 12); }
+std::string short_hash(const std::string& h) {
+  return h.substr(0, 12);
+}
 
 }  // namespace
 
@@ -61,7 +71,8 @@ Report audit_tree(const fs::path& dir, const fs::path& root) {
   Report report;
   Hasher hash;
   std::vector<fs::path> manifests, files;
-  for (auto it = fs::recursive_directory_iterator(dir); it != fs::recursive_directory_iterator(); ++it) {
+  for (auto it = fs::recursive_directory_iterator(dir); it != fs::recursive_directory_iterator();
+       ++it) {
     if (it->is_directory() && kSkipDirs.count(it->path().filename().string())) {
       it.disable_recursion_pending();
       continue;
@@ -97,8 +108,9 @@ Report audit_tree(const fs::path& dir, const fs::path& root) {
     if (now != recorded)
       report.findings.push_back(
           {Kind::changed, artefact.string(),
-           fmt::format("sha256 is {}, its manifest records {} (edited or rewritten after it was made)",
-                       short_hash(now), short_hash(recorded))});
+           fmt::format(
+               "sha256 is {}, its manifest records {} (edited or rewritten after it was made)",
+               short_hash(now), short_hash(recorded))});
     for (const auto& in : m["inputs"]) {
       ++report.inputs_checked;
       const fs::path given = in.at("path").get<std::string>();

@@ -24,7 +24,8 @@ const std::string& git_commit() {
     std::string c = run("git -C '" + dir + "' rev-parse HEAD 2>/dev/null");
     if (c.empty()) return std::string("unknown");
     const std::string dirty =
-        run("git -C '" + dir + "' status --porcelain --untracked-files=no -- engine CMakeLists.txt cmake "
+        run("git -C '" + dir +
+            "' status --porcelain --untracked-files=no -- engine CMakeLists.txt cmake "
             "2>/dev/null");
     return dirty.empty() ? c : c + "-dirty";
   }();

@@ -106,8 +106,7 @@ MeasureConfig parse_measure_config(const nlohmann::json& j, const std::string& s
   }
   if (f.has("fit_band_limit")) {
     std::tie(c.band_limit_low, c.band_limit_high) = f.pair("fit_band_limit");
-    if (!(0 <= c.band_limit_low && c.band_limit_low < c.band_limit_high &&
-          c.band_limit_high <= 1))
+    if (!(0 <= c.band_limit_low && c.band_limit_low < c.band_limit_high && c.band_limit_high <= 1))
       throw InputError(source, "fit_band_limit", "must be [low, high] with 0 <= low < high <= 1");
   }
   c.band_step = f.number("fit_band_step", c.band_step);

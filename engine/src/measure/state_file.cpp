@@ -6,8 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "repose/atomic_file.hpp"
 #include "io/h5_io.hpp"
+#include "repose/atomic_file.hpp"
 #include "repose/error.hpp"
 
 namespace repose::measure {

@@ -38,8 +38,7 @@ TEST_CASE("Normal score of t: same two-sided p, sign kept, finite far out", "[di
   CHECK(normal_score(2.7, std::numeric_limits<double>::infinity()) == 2.7);
   // Near zero: linear with slope f_t(0) / phi(0), and exactly 0 at 0.
   CHECK(normal_score(0.0, 3.0) == 0.0);
-  CHECK(normal_score(1e-10, 3.0) / 1e-10 ==
-        Approx(normal_score(1e-3, 3.0) / 1e-3).epsilon(1e-5));
+  CHECK(normal_score(1e-10, 3.0) / 1e-10 == Approx(normal_score(1e-3, 3.0) / 1e-3).epsilon(1e-5));
   // A far tail stays finite and ordered (a 1 - p form would round to 1 and give infinity).
   const double far = normal_score(1e4, 3.0), farther = normal_score(1e5, 3.0);
   CHECK(std::isfinite(far));

@@ -49,19 +49,23 @@ TEST_CASE("a flank that holds enough bins keeps the band asked for", "[measure]"
 
 TEST_CASE("without room to widen, a short flank is an error naming the flank", "[measure]") {
   FlankOptions o;
-  SECTION("widening switched off") { o.band_step = 0; }
+  SECTION("widening switched off") {
+    o.band_step = 0;
+  }
   SECTION("limit equal to the band") {
     o.band_limit_low = 0.25;
     o.band_limit_high = 0.75;
   }
-  SECTION("even the widest band is too short") { o.min_points = 12; }
+  SECTION("even the widest band is too short") {
+    o.min_points = 12;
+  }
   try {
     fit_flank(steep_short_flank(), +1, o, "x+");
     FAIL("a flank of too few bins was fitted");
   } catch (const MeasurementError& e) {
     CHECK(e.field() == "x+");
-    CHECK_THAT(e.detail(), Catch::Contains("fewer than") &&
-                               Catch::Contains("even with the band widened"));
+    CHECK_THAT(e.detail(),
+               Catch::Contains("fewer than") && Catch::Contains("even with the band widened"));
   }
 }
 

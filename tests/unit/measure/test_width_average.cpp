@@ -5,8 +5,8 @@
 
 #include "repose/error.hpp"
 #include "repose/measure/envelope.hpp"
-#include "repose/measure/measurement_error.hpp"
 #include "repose/measure/measurement.hpp"
+#include "repose/measure/measurement_error.hpp"
 #include "synthetic_heap.hpp"
 
 using namespace repose::measure;
@@ -40,14 +40,13 @@ TEST_CASE("width-averaged profile: each slab's envelope, averaged over the slabs
   }
   SECTION("without a profile range the slabs' bins could differ: refused") {
     g.has_u_range = false;
-    CHECK_THROWS_AS(width_averaged_profile(synthetic::as_state(c), g, 0, 0.06),
-                    MeasurementError);
+    CHECK_THROWS_AS(width_averaged_profile(synthetic::as_state(c), g, 0, 0.06), MeasurementError);
   }
 }
 
 TEST_CASE("30 degree rough wedge: the width-averaged angle within 0.3 degrees", "[measure]") {
-  const auto heap = synthetic::as_state(
-      synthetic::rough_wedge(30, 0.16, 0.008, 0.32, 0.06, 6400, 2021));
+  const auto heap =
+      synthetic::as_state(synthetic::rough_wedge(30, 0.16, 0.008, 0.32, 0.06, 6400, 2021));
   const auto config = parse_measure_config(nlohmann::json{{"method", "slope"},
                                                           {"slope_direction", "+x"},
                                                           {"slice_y", 0.03},

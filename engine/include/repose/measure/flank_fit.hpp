@@ -29,8 +29,8 @@ struct FlankOptions {
   // m; bins lying wholly this close to an end of the profile (a wall) are not fitted
   double edge_margin = 0;
   int min_points = 6;
-  double band_step = 0.05;        // widening per side when the band holds too few bins
-  double band_limit_low = 0.10;   // widest band the widening may reach
+  double band_step = 0.05;       // widening per side when the band holds too few bins
+  double band_limit_low = 0.10;  // widest band the widening may reach
   double band_limit_high = 0.90;
 };
 
