@@ -35,9 +35,9 @@ int main(int argc, char** argv) {
   }
   const std::string name = argv[1];
   if (name == "version" || name == "--version") {
-    fmt::print("repose {} (git {}) (source {}) (simulation {})\n", repose::engine_version(),
-               repose::git_commit(), repose::engine_source_hash(),
-               repose::engine_simulation_hash());
+    fmt::print("repose {} (git {}) (source {}) (measurement {}) (simulation {})\n",
+               repose::engine_version(), repose::git_commit(), repose::engine_source_hash(),
+               repose::engine_measurement_hash(), repose::engine_simulation_hash());
     return 0;
   }
   const std::vector<std::string> args(argv + 2, argv + argc);

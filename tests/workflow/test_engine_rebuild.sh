@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The engine is tracked by content: an identical rebuild (new file, new mtime, same bytes) re-runs
 # nothing; a rebuild that changes only analysis code (same simulation hash) re-runs the fits and
-# not the simulations; a change to the simulating code (a new simulation hash) re-runs every one.
+# not the simulations; a change to the simulating code (a new simulation hash) re-runs every one;
+# a change to the measuring code (a new measurement hash) re-runs the measurements only.
 source "$(dirname "$0")/lib.sh"
 [ -s "$R/report/index.html" ] || { fail "rebuild" "needs the smoke results (test_smoke_pipeline.sh)"; finish; }
 jobs_of() {  # rule, dry-run log: the rule's count in the job stats (0 if absent)
@@ -42,6 +43,22 @@ if [ "$n" -ge 18 ]; then
   pass "changed simulation code: $n simulations to re-run"
 else
   fail "changed simulation code" "expected >= 18 simulate jobs, got '$n'"
+fi
+# A new measurement hash alone, as a change to the slice method makes: the measurements re-run,
+# the simulations do not.
+cp "$WORK/engine/repose.orig" "$ENGINE"
+mea=$("$ENGINE" version | sed -n 's/.*(measurement \([0-9a-f]\{64\}\)).*/\1/p')
+other=$(printf '%s' "$mea" | tr '0-9a-f' '1-9a-f0')
+perl -pi -e "s/$mea/$other/" "$ENGINE"
+"$ENGINE" version | grep -q "(measurement $other)" \
+  || fail "measurement change" "could not rewrite the embedded hash"
+smoke --dry-run > "$WORK/rebuild-measure.log" 2>&1
+n_sim=$(jobs_of simulate "$WORK/rebuild-measure.log")
+n_measure=$(jobs_of measure "$WORK/rebuild-measure.log")
+if [ "$n_sim" -eq 0 ] && [ "$n_measure" -ge 18 ]; then
+  pass "changed measurement code: $n_measure measurements and no simulation to re-run"
+else
+  fail "changed measurement code" "expected no simulate and >= 18 measure jobs, got $n_sim and $n_measure"
 fi
 # Back to the engine the results were made with
 cp "$WORK/engine/repose.orig" "$ENGINE" && rm "$WORK/engine/repose.orig"

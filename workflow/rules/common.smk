@@ -170,15 +170,17 @@ CONTAINERS = config["design"]["containers"]
 # The engine binary is an ancient() input, tracked by content in params: an identical rebuild
 # (newer mtime, same bytes) re-runs nothing; a changed engine re-runs the jobs that call it,
 # through Snakemake's params rerun trigger. The analysis jobs track the binary's SHA-256. The jobs
-# that make runs (check_variety, prepare, simulate, measure) track the simulation hash the binary
-# carries (cmake/source_identity.cmake): the sources less the analysis-only ones, and the
-# toolchain; so a change to the fit or the loop's statistics does not re-run the simulations.
+# that make runs (check_variety, prepare, simulate) track the simulation hash the binary carries
+# (cmake/source_identity.cmake): the sources less the analysis-only and measurement-only ones,
+# and the toolchain; measure tracks the measurement hash (the same with the measurement's code).
+# So a change to the fit, the loop's statistics or the slice method re-runs no simulation.
 ENGINE = config["engine"]
 ENGINE_SHA256 = sha256_of(ENGINE)
 ENGINE_SIMULATION_SHA256 = engine_version_fields(ENGINE)["simulation_sha256"]
-if ENGINE_SIMULATION_SHA256 == "unknown":
-    config_error(["engine"], f"{ENGINE}: `repose version` names no simulation hash; "
-                 "rebuild the engine from this checkout")
+ENGINE_MEASUREMENT_SHA256 = engine_version_fields(ENGINE)["measurement_sha256"]
+if "unknown" in (ENGINE_SIMULATION_SHA256, ENGINE_MEASUREMENT_SHA256):
+    config_error(["engine"], f"{ENGINE}: `repose version` names no simulation or measurement "
+                 "hash; rebuild the engine from this checkout")
 DESIGN = design_points(config["variety"], config["design"])
 # The design's range [a1, b1, a2, b2] for (mu_s, mu_r), where the surfaces were fitted; and the
 # same as the command line's "a1,b1,a2,b2".

@@ -75,7 +75,7 @@ rule measure:
         measurement_m=m(f"{R}/{{stage}}/{{run_id}}/measurement.json"),
     params:
         engine=ENGINE,
-        engine_simulation_sha256=ENGINE_SIMULATION_SHA256,
+        engine_measurement_sha256=ENGINE_MEASUREMENT_SHA256,
         # A loop probe is a model the calibration never saw: a flank it leaves flat is left out
         # (docs/measurement.md, --partial), and repose discrepancy accounts for the blank cell.
         partial=lambda wc: wc.stage == "loop",

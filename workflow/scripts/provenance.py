@@ -71,16 +71,18 @@ def utc_now():
 
 
 def engine_version_fields(engine):
-    """`repose version`'s fields: version, git commit, source and simulation hashes."""
+    """`repose version`'s fields: version, git commit, source, measurement and simulation
+    hashes."""
     out = subprocess.run([engine, "version"], check=True, capture_output=True, text=True).stdout
-    # "repose 0.1.0 (git <commit>) (source <sha256>) (simulation <sha256>)"
+    # "repose 0.1.0 (git <commit>) (source <sha256>) (measurement <sha256>) (simulation <sha256>)"
     words = out.replace("(", " ").replace(")", " ").split()
 
     def after(key):
         return words[words.index(key) + 1] if key in words[:-1] else "unknown"
 
     return {"version": words[1] if len(words) > 1 else out.strip(), "git_commit": after("git"),
-            "source_sha256": after("source"), "simulation_sha256": after("simulation")}
+            "source_sha256": after("source"), "measurement_sha256": after("measurement"),
+            "simulation_sha256": after("simulation")}
 
 
 def engine_identity(engine):
@@ -159,10 +161,11 @@ class Job:
         params = _plain(dict(smk.params.items()))
         engine = smk.params.get("engine") if hasattr(smk.params, "get") else None
         ident = engine_identity(engine) if engine else None
-        # A job that tracks the engine's simulation hash is kept across rebuilds that change only
-        # analysis code: its binary is recorded under "engine" (sha256 and simulation_sha256),
-        # not as an input the audit would then call stale.
-        seen = {engine} if engine and "engine_simulation_sha256" in params else set()
+        # A job that tracks the engine's simulation or measurement hash is kept across rebuilds
+        # that change only other code: its binary is recorded under "engine" (sha256 and the
+        # hashes), not as an input the audit would then call stale.
+        tracks_hash = "engine_simulation_sha256" in params or "engine_measurement_sha256" in params
+        seen = {engine} if engine and tracks_hash else set()
         inputs = []
         for p in [str(p) for p in smk.input] + self.extra_inputs:
             if p in seen or p.endswith(MANIFEST_SUFFIX):

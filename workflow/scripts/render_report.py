@@ -193,6 +193,7 @@ except Exception:  # noqa: BLE001 - the version is informative only
 ledger = read_csv(i.ledger)
 prov_rows = [["engine", html.escape(eng["path"])], ["engine version", eng["version"]],
              ["engine git commit", eng["git_commit"]], ["engine sha256", eng["sha256"]],
+             ["engine measurement sha256", eng.get("measurement_sha256", "unknown")],
              ["engine simulation sha256", eng["simulation_sha256"]],
              ["workflow git commit", html.escape(wf_commit)], ["snakemake", smk_version],
              ["python", platform.python_version()], ["host", html.escape(platform.node())],

@@ -9,8 +9,11 @@ inline const char* engine_version() {
   return REPOSE_VERSION;
 }
 const char* engine_source_hash();  // generated at build time (cmake/source_identity.cmake)
-// The same for what a run's result depends on: the sources less the analysis-only ones, and the
-// toolchain. The workflow's simulation jobs track this one (cmake/source_identity.cmake).
+// The same for what a measurement depends on: the sources less the analysis-only ones, and the
+// toolchain. The workflow's measure jobs track this one (cmake/source_identity.cmake).
+const char* engine_measurement_hash();
+// The same for what a run's result depends on: the measurement's set less the measurement-only
+// sources. The workflow's simulation jobs track this one.
 const char* engine_simulation_hash();
 // "git rev-parse HEAD" of the source checkout (with "-dirty" if engine sources are modified),
 // or "unknown" where there is no checkout.
