@@ -29,14 +29,18 @@ if [ "$n_sim" -eq 0 ] && [ "$n_fit" -ge 2 ]; then
 else
   fail "analysis-only engine change" "expected no simulate and >= 2 fit jobs, got $n_sim and $n_fit"
 fi
-# A new simulation hash, as a change to the contact law makes: the embedded digest rewritten in
-# place (same length, so the binary still runs).
-cp "$WORK/engine/repose.orig" "$ENGINE"
-sim=$("$ENGINE" version | sed -n 's/.*(simulation \([0-9a-f]\{64\}\)).*/\1/p')
-other=$(printf '%s' "$sim" | tr '0-9a-f' '1-9a-f0')
-perl -pi -e "s/$sim/$other/" "$ENGINE"
-"$ENGINE" version | grep -q "(simulation $other)" \
-  || fail "simulation change" "could not rewrite the embedded hash"
+# The original engine with one embedded digest ("simulation" or "measurement") rewritten in place
+# (same length, so the binary still runs).
+with_new_digest() {
+  cp "$WORK/engine/repose.orig" "$ENGINE"
+  local old new
+  old=$("$ENGINE" version | sed -n "s/.*($1 \([0-9a-f]\{64\}\)).*/\1/p")
+  new=$(printf '%s' "$old" | tr '0-9a-f' '1-9a-f0')
+  perl -pi -e "s/$old/$new/" "$ENGINE"
+  "$ENGINE" version | grep -q "($1 $new)" || fail "$1 change" "could not rewrite the embedded hash"
+}
+# A new simulation hash, as a change to the contact law makes.
+with_new_digest simulation
 smoke --dry-run > "$WORK/rebuild-changed.log" 2>&1
 n=$(jobs_of simulate "$WORK/rebuild-changed.log")
 if [ "$n" -ge 18 ]; then
@@ -46,12 +50,7 @@ else
 fi
 # A new measurement hash alone, as a change to the slice method makes: the measurements re-run,
 # the simulations do not.
-cp "$WORK/engine/repose.orig" "$ENGINE"
-mea=$("$ENGINE" version | sed -n 's/.*(measurement \([0-9a-f]\{64\}\)).*/\1/p')
-other=$(printf '%s' "$mea" | tr '0-9a-f' '1-9a-f0')
-perl -pi -e "s/$mea/$other/" "$ENGINE"
-"$ENGINE" version | grep -q "(measurement $other)" \
-  || fail "measurement change" "could not rewrite the embedded hash"
+with_new_digest measurement
 smoke --dry-run > "$WORK/rebuild-measure.log" 2>&1
 n_sim=$(jobs_of simulate "$WORK/rebuild-measure.log")
 n_measure=$(jobs_of measure "$WORK/rebuild-measure.log")
