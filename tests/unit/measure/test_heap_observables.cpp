@@ -199,3 +199,19 @@ TEST_CASE(
     CHECK(whole.observables[i].value == full.observables[i].value);
   }
 }
+
+TEST_CASE("a partial measurement of a box with no flank keeps the heights and the discharge",
+          "[measure]") {
+  const auto level_box =
+      synthetic::as_state(synthetic::rough_flat_bed(0.03, 0.005, 0.095, 0.005, 0.055, 800, 3));
+  const auto m = measure_state(level_box, nullptr, box_config(), Unmeasurable::leave_out);
+  REQUIRE(m.unmeasured.size() == 1);
+  CHECK(m.unmeasured[0].field == "x+");
+  CHECK(m.unmeasured[0].observables == std::vector<std::string>{"angle", "angle_se"});
+  CHECK_THAT(m.unmeasured[0].reason, Catch::Contains("no flank"));
+  CHECK(m.flanks.empty());
+  CHECK_THROWS_AS(m.at("angle"), std::out_of_range);
+  CHECK(m.at("heap_height").value == Approx(heap_height(level_box, 0)).epsilon(1e-12));
+  CHECK(m.at("discharged_fraction").value ==
+        Approx(discharged_fraction(level_box, 0.05, +1)).epsilon(1e-12));
+}
