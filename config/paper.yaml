@@ -55,6 +55,12 @@ loop:
   # runs, so beyond them the step and the next round's gradients are extrapolations (the power
   # study's p8 went to mu_s 0.84; docs/loop-evidence.md).
   step_box: design
+  # Which eligible candidate is chosen (docs/discrepancy.md, decision rule): "in_box", the one
+  # whose augmented fit held in the design box (step_box: design) is closest; "unbounded", the
+  # lowest AIC of the unbounded fits. An unbounded fit can gain its AIC by taking mu_s, mu_r
+  # where the surfaces are extrapolated: the step-box study's q3 chose aspect_scale that way
+  # (mu_s 0.75) over the true size_std (docs/loop-evidence.md).
+  choice: in_box
   steps:                # steps of the calibration parameters: the unit the sensitivities are
     static_friction: 0.1  # reported in, and for "runs" the finite-difference steps, large enough
     rolling_friction: 0.02  # to stand out of the replicate noise (~2-3 deg a run at full scale)

@@ -28,7 +28,8 @@ constexpr const char* kUsage =
                           [--sensitivity sens.csv] [--fit CONTAINER=fit.json]... [--root x1,x2]
                           [--fit-sensitivity D1,D2] [--alpha 0.05] [--calibrated K]
                           [--fitted K] [--base-refit linear|surfaces --box a1,b1,a2,b2]
-                          [--step-box a1,b1,a2,b2] [--null-draws 4000]
+                          [--step-box a1,b1,a2,b2] [--choose unbounded|in-box]
+                          [--null-draws 4000]
 
 Residual (measured mean - verification mean) on every observable both files have, with its
 noise; chi^2 against noise; with --sensitivity (common-seed finite differences: rows
@@ -49,7 +50,9 @@ fitted surfaces themselves, nonlinearly, inside the box a1 <= mu_s <= b1, a2 <= 
 one linear step about the root. --step-box a1,b1,a2,b2 (needs --root and calibration
 sensitivities): each candidate's augmented fit is made again with mu_s, mu_r after its step held
 in the box (augmented_in_box), for a recalibration step that stays where the surfaces were
-fitted; the decision is unchanged. --null-draws N: the refit's p-values (the gate's and each
+fitted. --choose in-box (needs --step-box): of the eligible candidates the one whose fit held
+in the box is closest is chosen; the default, unbounded, takes the lowest AIC of the unbounded
+fits. --null-draws N: the refit's p-values (the gate's and each
 candidate's) come from N parametric bootstrap draws of the replicates under "no model-form
 error", because weights estimated from 3-5 replicates give chi^2 heavier tails; 0 takes the
 chi^2 tails instead. See docs/discrepancy.md.
@@ -170,7 +173,7 @@ int run_discrepancy(const std::vector<std::string>& args) {
   const repose::app::Options opts(
       args,
       {"measured", "verification", "sensitivity", "root", "fit-sensitivity", "alpha", "calibrated",
-       "fitted", "base-refit", "box", "step-box", "null-draws", "out"},
+       "fitted", "base-refit", "box", "step-box", "choose", "null-draws", "out"},
       {"fit"});
   if (opts.help()) {
     fmt::print("{}", kUsage);
@@ -239,6 +242,13 @@ int run_discrepancy(const std::vector<std::string>& args) {
     throw repose::InputError("command line", "--box", "only with --base-refit surfaces");
   }
   const auto sens_path = opts.get("sensitivity");
+  if (const auto choose = opts.get("choose")) {
+    if (*choose != "in-box" && *choose != "unbounded")
+      throw repose::InputError("command line", "--choose", "must be in-box or unbounded");
+    if (*choose == "in-box" && !opts.get("step-box"))
+      throw repose::InputError("command line", "--choose", "in-box needs --step-box");
+    options.choose_in_box = *choose == "in-box";
+  }
   std::optional<StepBox> step_box;
   if (const auto text = opts.get("step-box")) {
     if (!root_text)
@@ -277,6 +287,7 @@ int run_discrepancy(const std::vector<std::string>& args) {
       {"base_refit", base_refit},
       {"box", opts.get("box") ? json(*opts.get("box")) : json(nullptr)},
       {"step_box", opts.get("step-box") ? json(*opts.get("step-box")) : json(nullptr)},
+      {"choose", options.choose_in_box ? "in-box" : "unbounded"},
       {"null_draws", null_options.draws},
       {"null_seed", null_options.seed}};
   doc["engine_version"] = repose::engine_version();

@@ -42,6 +42,11 @@ printf 'results: %s/r3c\nloop:\n  step_box: sideways\n' "$T" > "$T/step_box.yaml
 rejected "schema: loop.step_box not design or none, rejected" "$T/step_box.yaml" "step_box" \
   "sideways"
 
+# 3d. Choosing in the box with no step box.
+printf 'results: %s/r3d\nloop:\n  step_box: none\n  choice: in_box\n' "$T" > "$T/choice.yaml"
+rejected "config: loop.choice in_box without the step box, rejected" "$T/choice.yaml" \
+  "loop.choice" "step_box: design"
+
 # 4. A broken variety: a negative mix weight. `repose variety check` names the file and field;
 #    no run file and no simulation result may exist afterwards.
 mkdir -p "$T/varieties"

@@ -100,6 +100,9 @@ def check_inputs():
     if loop["base_refit"] == "surfaces" and loop["calibration_sensitivity"] != "surfaces":
         config_error(["loop", "base_refit"], "'surfaces' refits on the surfaces, so it needs "
                      "loop.calibration_sensitivity: surfaces")
+    if loop["choice"] == "in_box" and loop["step_box"] != "design":
+        config_error(["loop", "choice"], "'in_box' ranks the fits held in the design box, so it "
+                     "needs loop.step_box: design")
     if config["loop"]["pairs"] > config["verify"]["replicates"]:
         config_error(["loop", "pairs"], f"{config['loop']['pairs']} pairs need as many verification "
                      f"replicates (verify.replicates is {config['verify']['replicates']}): the "

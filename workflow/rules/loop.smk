@@ -99,6 +99,7 @@ rule discrepancy:
         steps=config["loop"]["steps"],
         base_refit=config["loop"]["base_refit"],
         step_box=config["loop"]["step_box"],
+        choice=config["loop"]["choice"],
         box=DESIGN_BOX,
     log:
         f"{R}/logs/loop/discrepancy.log",

@@ -59,7 +59,7 @@ properties:
   loop:
     type: object
     additionalProperties: false
-    required: [alpha, pairs, after_replicates, rounds, calibration_sensitivity, base_refit, step_box, steps, candidates]
+    required: [alpha, pairs, after_replicates, rounds, calibration_sensitivity, base_refit, step_box, choice, steps, candidates]
     properties:
       alpha: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
       base_refit:
@@ -68,6 +68,9 @@ properties:
       step_box:
         enum: [design, none]
         description: "where a recalibration step may take mu_s, mu_r: inside the design's range, where the surfaces that give its Jacobian were fitted, or anywhere (none)"
+      choice:
+        enum: [in_box, unbounded]
+        description: "which eligible candidate is chosen: the one whose fit held in the design box is closest (needs step_box design), or the lowest AIC of the unbounded fits"
       calibration_sensitivity:
         enum: [surfaces, runs]
         description: "sensitivities to mu_s, mu_r: gradients of surfaces fitted over the design runs, or finite-difference runs at the root"

@@ -10,7 +10,8 @@ mu_s, mu_r and theta were fitted to these measured data, so its chi^2 as it stan
 "within noise" stop) is on n - 3 degrees of freedom (`--fitted 3`).
 
 With loop.step_box "design", every augmented fit is also made with mu_s, mu_r after its step
-held inside the design's range (`--step-box`): the step the recalibration takes."""
+held inside the design's range (`--step-box`): the step the recalibration takes; with
+loop.choice "in_box" the eligible candidate whose fit held there is closest is chosen."""
 import csv
 import json
 import sys
@@ -56,6 +57,9 @@ else:
             cmd += ["--base-refit", "surfaces", "--box", p.box]
     if p.step_box == "design" and (has_runs or root["calibration_sensitivity"] == "surfaces"):
         cmd += ["--step-box", p.box]
+        # The loop's choice of effect (a round's discrepancy keeps round 1's effect).
+        if getattr(p, "choice", "unbounded") == "in_box":
+            cmd += ["--choose", "in-box"]
 for fit in i.fits:
     with open(fit) as f:
         container = json.load(f)["container"]

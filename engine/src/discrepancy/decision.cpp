@@ -46,7 +46,8 @@ const char* outcome_name(Outcome o) {
 }
 
 Decision decide(const Attribution& a, const std::vector<double>& deltas,
-                const DecisionOptions& options) {
+                const DecisionOptions& options,
+                const std::vector<std::optional<double>>& in_box_chi_square) {
   if (!(options.alpha > 0 && options.alpha < 1)) {
     throw std::invalid_argument("decision: alpha must lie in (0, 1)");
   }
@@ -79,6 +80,19 @@ Decision decide(const Attribution& a, const std::vector<double>& deltas,
     return d;
   }
 
+  if (options.choose_in_box) {
+    for (std::size_t k = 0; k < k_count; ++k) {
+      if (a.candidates[k].identifiable && (k >= in_box_chi_square.size() || !in_box_chi_square[k]))
+        throw std::invalid_argument(
+            "decision: choose_in_box needs every identifiable "
+            "candidate's chi^2 in the box");
+    }
+  }
+  // What the eligible are ranked by: the augmented fit's AIC, or its chi^2 in the box (every
+  // candidate has the same three parameters there, so chi^2 ranks as AIC would).
+  const auto rank = [&](std::size_t k) {
+    return options.choose_in_box ? *in_box_chi_square[k] : a.candidates[k].augmented->aic;
+  };
   std::optional<std::size_t> best, best_scored;
   for (std::size_t k = 0; k < k_count; ++k) {
     const auto& c = a.candidates[k];
@@ -86,9 +100,7 @@ Decision decide(const Attribution& a, const std::vector<double>& deltas,
     if (!best_scored || *c.t > *a.candidates[*best_scored].t) best_scored = k;
     const bool significant = *c.p < *d.candidate_threshold;
     const bool better = c.augmented->aic <= a.base.aic - options.min_aic_gain;
-    if (significant && better && (!best || c.augmented->aic < a.candidates[*best].augmented->aic)) {
-      best = k;
-    }
+    if (significant && better && (!best || rank(k) < rank(*best))) best = k;
   }
   const std::string beyond = fmt::format("Residual beyond noise ({})", base_chi_square_text(a));
   if (best) {
@@ -107,6 +119,12 @@ Decision decide(const Attribution& a, const std::vector<double>& deltas,
         beyond, c.name, *c.t, *c.p, *d.candidate_threshold, a.base.aic, fit.aic, fit.chi_square,
         fit.dof, fit.p ? fmt::format("{:.3g}", *fit.p) : std::string("n/a"), *d.strength,
         *d.strength_se, theta, theta_se, deltas[*best]);
+    if (options.choose_in_box) {
+      d.verdict.pop_back();  // the full stop
+      d.verdict += fmt::format(
+          "; chosen among the eligible on the fit held in the design box (chi2 {:.3g}).",
+          *in_box_chi_square[*best]);
+    }
     return d;
   }
   if (k_count == 0) {

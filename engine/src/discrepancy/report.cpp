@@ -234,7 +234,12 @@ DiscrepancyReport analyse(ResidualSet residuals, std::optional<SensitivitySplit>
     a.dof_at_root = static_cast<int>(n) - options.fitted_parameters;
     a.p_at_root = chi_square_p(a.chi_square_at_root, a.dof_at_root);
   }
-  report.decision = decide(a, deltas, options);
+  std::vector<std::optional<double>> in_box;
+  for (const auto& b : report.steps_in_box)
+    in_box.push_back(b ? std::optional<double>(b->fit.chi_square) : std::nullopt);
+  if (options.choose_in_box && !report.step_box)
+    throw std::invalid_argument("analyse: choosing in the box needs a step box");
+  report.decision = decide(a, deltas, options, in_box);
   return report;
 }
 

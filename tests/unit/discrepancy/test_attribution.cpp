@@ -186,3 +186,49 @@ TEST_CASE("a residual that the calibration absorbs is within noise after the ref
     CHECK(d.verdict.find("Residual within noise") == 0);
   }
 }
+
+TEST_CASE(
+    "choosing in the box ranks the eligible by their fit held in the box, and only the "
+    "eligible",
+    "[discrepancy]") {
+  // Made by hand: the rule's inputs, not a fit. "far" has the lower AIC, but only by taking
+  // mu_s, mu_r out of the box; "near" fits better held in it; "weak" fits best in the box and
+  // is not significant.
+  Attribution a;
+  a.observables = 8;
+  a.base.dof = 6;
+  a.base.p = 1e-6;
+  a.base.aic = 100;
+  const auto candidate = [](const char* name, double aic, double p) {
+    CandidateScore c;
+    c.name = name;
+    c.identifiable = true;
+    c.unabsorbed_norm = 3;
+    c.t = 50;
+    c.p = p;
+    LinearFit f;
+    f.coefficients = Eigen::Vector3d(1, -1, 2);
+    f.covariance = 0.01 * Eigen::Matrix3d::Identity();
+    f.chi_square = aic - 6;
+    f.dof = 5;
+    f.aic = aic;
+    c.augmented = f;
+    return c;
+  };
+  a.candidates = {candidate("far", 15, 1e-5), candidate("near", 20, 1e-5),
+                  candidate("weak", 90, 0.5)};
+  const std::vector<double> deltas = {0.1, 0.2, 0.3};
+  const std::vector<std::optional<double>> in_box = {40.0, 14.0, 1.0};
+  const Decision unbounded = decide(a, deltas, {}, in_box);
+  CHECK(a.candidates[*unbounded.chosen].name == "far");
+  DecisionOptions box;
+  box.choose_in_box = true;
+  const Decision held = decide(a, deltas, box, in_box);
+  REQUIRE(held.chosen);
+  CHECK(a.candidates[*held.chosen].name == "near");
+  CHECK(*held.strength == Approx(2 * 0.2));  // the strength is still the unbounded fit's
+  CHECK(held.verdict.find("held in the design box (chi2 14)") != std::string::npos);
+  CHECK(unbounded.verdict.find("held in the design box") == std::string::npos);
+  CHECK_THROWS_AS(decide(a, deltas, box), std::invalid_argument);
+  CHECK_THROWS_AS(decide(a, deltas, box, {40.0, std::nullopt, 1.0}), std::invalid_argument);
+}

@@ -317,6 +317,21 @@ TEST_CASE("repose discrepancy --step-box holds the step's mu_s, mu_r inside the 
   const auto no_root = w.repose(write_known_case(w) + " --step-box 0.1,0.5,0.01,0.09");
   CHECK(no_root.exit_code == 2);
   CHECK(no_root.err.find("field '--step-box'") != std::string::npos);
+  CHECK(d["inputs"]["choose"] == "unbounded");
+  // --choose in-box: in the wide box cohesion still fits exactly, so the same choice, said to be
+  // made in the box.
+  const auto box_cmd = cmd + " --step-box 0.1,0.5,0.01,0.09";
+  REQUIRE(w.repose(box_cmd + " --choose in-box").exit_code == 0);
+  const json in_box = json::parse(w.read("d.json"));
+  CHECK(in_box["inputs"]["choose"] == "in-box");
+  CHECK(in_box["decision"]["chosen"] == d["decision"]["chosen"]);
+  CHECK(in_box["decision"]["verdict"].get<std::string>().find("held in the design box") !=
+        std::string::npos);
+  for (const std::string bad : {cmd + " --choose in-box", box_cmd + " --choose best"}) {
+    const auto refused = w.repose(bad);
+    CHECK(refused.exit_code == 2);
+    CHECK(refused.err.find("field '--choose'") != std::string::npos);
+  }
 }
 
 // The sensitivity table with the `observable` cell (column `column`) of `parameter`'s rows for

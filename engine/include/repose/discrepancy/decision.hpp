@@ -8,6 +8,10 @@
 //    over the K candidates scored, so that trying many effects does not make one look
 //    significant by chance) and an AIC at least `min_aic_gain` below the base model's are
 //    eligible; the one with the lowest AIC is chosen, with its strength theta_k * delta_k.
+//    With choose_in_box and each candidate's chi^2 held in the step box, the eligible one with
+//    the lowest of those is chosen instead: an augmented fit that gains its AIC by taking mu_s,
+//    mu_r outside the design's range gains it on extrapolated surfaces (power-study draw q3,
+//    docs/loop-evidence.md). Eligibility is unchanged.
 // 4. If none is eligible: "not identifiable" when no candidate is identifiable, else
 //    "unexplained residual".
 #pragma once
@@ -33,6 +37,7 @@ struct DecisionOptions {
   // were made (a recalibration round's mu_s, mu_r and theta): the residual as it stands then
   // has n - fitted degrees of freedom, not n.
   int fitted_parameters = 0;
+  bool choose_in_box = false;  // rank the eligible by in_box_chi_square (decide's argument)
 };
 
 struct Decision {
@@ -45,9 +50,12 @@ struct Decision {
   std::string verdict;  // one sentence, with the numbers
 };
 
-// `deltas[k]` is candidate k's step (same order as attribution.candidates). Throws
-// std::invalid_argument for alpha outside (0, 1) or mismatched sizes.
+// `deltas[k]` is candidate k's step (same order as attribution.candidates); `in_box_chi_square`
+// (empty, or one per candidate: none where it has no fit in the box) is used with
+// options.choose_in_box. Throws std::invalid_argument for alpha outside (0, 1), mismatched sizes,
+// or choose_in_box without a chi^2 in the box for every identifiable candidate.
 Decision decide(const Attribution& attribution, const std::vector<double>& deltas,
-                const DecisionOptions& options = {});
+                const DecisionOptions& options = {},
+                const std::vector<std::optional<double>>& in_box_chi_square = {});
 
 }  // namespace repose::discrepancy
