@@ -23,11 +23,13 @@ cp "$ENGINE" "$WORK/engine/repose.orig"
 printf '\0' >> "$ENGINE"
 smoke --dry-run > "$WORK/rebuild-analysis.log" 2>&1
 n_sim=$(jobs_of simulate "$WORK/rebuild-analysis.log")
+n_measure=$(jobs_of measure "$WORK/rebuild-analysis.log")
 n_fit=$(jobs_of fit "$WORK/rebuild-analysis.log")
-if [ "$n_sim" -eq 0 ] && [ "$n_fit" -ge 2 ]; then
-  pass "analysis-only engine change: $n_fit fits and no simulation to re-run"
+if [ "$n_sim" -eq 0 ] && [ "$n_measure" -eq 0 ] && [ "$n_fit" -ge 2 ]; then
+  pass "analysis-only engine change: $n_fit fits and no simulation or measurement to re-run"
 else
-  fail "analysis-only engine change" "expected no simulate and >= 2 fit jobs, got $n_sim and $n_fit"
+  fail "analysis-only engine change" \
+    "expected no simulate or measure and >= 2 fit jobs, got $n_sim, $n_measure and $n_fit"
 fi
 # The original engine with one embedded digest ("simulation" or "measurement") rewritten in place
 # (same length, so the binary still runs).
