@@ -10,6 +10,10 @@
 # root: mu_s 0.3 -> 0.305 (round 1: 0.31), mu_r 0.05 -> 0.045 (0.04), size_std 0.15 (0.3). If round 2's runs fit worse too (chi^2 7),
 # the loop must report "repair rejected", add nothing, and give the model before as the model
 # after; if they fit better (chi^2 4), round 2 is the model after, and round 1 is not kept.
+# If instead one of round 1's runs left the box's angle unmeasured (a flat flank), round 1 is
+# not judged (its discrepancy, made by the rule, says so without running the engine), not kept,
+# and round 2 is the same half step. The round's table of runs leaves the cell blank and lists
+# the flank in unmeasured.json.
 # Raising loop.rounds to 3 then must add round 3 and leave rounds 1 and 2 as they are.
 source "$(dirname "$0")/lib.sh"
 scratch_setup
@@ -41,7 +45,9 @@ def discrepancy(chi2, chosen, in_box=False):
             "decision": {"outcome": "effect chosen", "chosen": chosen, "verdict": "made up"}}
 
 
-json.dump({"group": 2, "x1": 0.3, "x2": 0.05, "testable": True}, open(f"{loop}/root.json", "w"))
+json.dump({"group": 2, "x1": 0.3, "x2": 0.05, "testable": True,
+           "measured_pairs": [["acrylic_box", "angle"], ["aluminium_cylinder", "angle"]]},
+          open(f"{loop}/root.json", "w"))
 json.dump(discrepancy(5.0, "size_std", in_box=True), open(f"{loop}/discrepancy.json", "w"))
 json.dump(discrepancy(9.0, "size_std"), open(f"{loop}/round2/discrepancy.json", "w"))
 json.dump(discrepancy(chi2_round2, "size_std"), open(f"{loop}/round3/discrepancy.json", "w"))
@@ -112,6 +118,22 @@ if scenario == "worse":
     check(bool(rows) and all(r["after_mean"] == r["before_mean"] for r in rows),
           "loop rounds: after a rejected repair, the model after is the model before",
           [(r["before_mean"], r["after_mean"]) for r in rows])
+elif scenario == "unmeasured":
+    nj = s["rounds"][0].get("not_judged") or {}
+    check(s["rounds"][0]["kept"] is False and s["rounds"][0]["chi_square_of_runs"] is None
+          and [u["run_id"] for u in nj.get("unmeasured", [])] == ["acrylic_box-after1-x-2"]
+          and "flat bed" in nj.get("why", ""),
+          "loop rounds: a round whose runs left a measured observable unmeasured is not judged, "
+          "and not kept", s["rounds"][0])
+    a2 = r2["added"] or {}
+    check((r2["damped"] or {}).get("from_round") == 0 and "not judged" in r2["damped"]["why"]
+          and abs(a2.get("static_friction", 0) - 0.305) < 1e-12
+          and abs(a2.get("theta", 0) - 0.15) < 1e-12,
+          "loop rounds: after a round not judged, the next goes half as far from its anchor",
+          {"added": r2["added"], "damped": r2["damped"]})
+    check(s["kept_round"] == 2 and [r["kept"] for r in s["rounds"]] == [False, True],
+          "loop rounds: a damped round measured in full and fitting better is kept",
+          {"kept_round": s["kept_round"], "kept": [r["kept"] for r in s["rounds"]]})
 else:
     check(s["outcome"] == "effect chosen" and s["kept_round"] == 2
           and abs((s["added"] or {}).get("theta", 0) - 0.15) < 1e-12
@@ -125,8 +147,40 @@ else:
 sys.exit(1 if failed else 0)
 PY
 }
-for scenario in worse better; do
+# Round 1's runs, one of which left the box's angle unmeasured (a flat flank): its discrepancy
+# is made by the rule itself, from round_runs' unmeasured.json, and must say "not judged"
+# without running the engine (there are no sensitivity runs or surfaces here to run it on).
+# An observable the variety did not measure, left out too, must not count.
+not_judged_inputs() {
+/usr/bin/python3 - "$LOOP" <<'PY'
+import json, os, sys
+loop = sys.argv[1]
+os.remove(f"{loop}/round2/discrepancy.json")
+json.dump({"round": 1, "unmeasured": [
+    {"run_id": "acrylic_box-after1-x-2", "container": "acrylic_box", "replicate": 2,
+     "field": "x+", "observables": ["angle"],
+     "reason": "the fitted slope does not descend: indistinguishable from a flat bed"},
+    {"run_id": "acrylic_box-after1-x-3", "container": "acrylic_box", "replicate": 3,
+     "field": "x+", "observables": ["angle_x1"], "reason": "not in measured.csv"}]},
+    open(f"{loop}/round1/unmeasured.json", "w"))
+with open(f"{loop}/sensitivity.csv", "w") as f:
+    f.write("parameter,delta,container,replicate,seed,angle\nbase,0,acrylic_box,1,10,23\n")
+for c in ("acrylic_box", "aluminium_cylinder"):
+    os.makedirs(f"{loop}/fit/{c}", exist_ok=True)
+    open(f"{loop}/fit/{c}/angle.json", "w").write("{}\n")
+PY
+  "$SNAKEMAKE" "$LOOP/round2/discrepancy.json" --cores 1 --allowed-rules recalibrate round_discrepancy \
+    --configfile config/smoke.yaml config/loop_smoke.yaml "$WORK/test.yaml" "$T/rounds.yaml" 2>&1
+}
+for scenario in worse better unmeasured; do
   write_inputs "$([ $scenario = worse ] && echo 7.0 || echo 4.0)"
+  if [ $scenario = unmeasured ]; then
+    out=$(not_judged_inputs); rc=$?
+    if [ $rc -ne 0 ] || [ ! -s "$LOOP/round2/discrepancy.json" ]; then
+      fail "loop rounds: round 1's runs not all measured give a discrepancy 'not judged'" \
+        "rc=$rc: $(tail -5 <<<"$out")"; continue
+    fi
+  fi
   out=$(run_rounds); rc=$?
   if [ $rc -ne 0 ] || [ ! -s "$LOOP/summary.json" ]; then
     fail "loop rounds ran ($scenario)" "rc=$rc: $(tail -5 <<<"$out")"; continue
@@ -158,6 +212,42 @@ if [ $rc -ne 0 ] && grep -q "run.json: field 'seed'" <<<"$out" && grep -q "stale
 else
   fail "loop rounds: a run made with another seed under the same id stops the round's table" \
     "rc=$rc: $(grep -m2 -i 'seed\|error' <<<"$out" | tr '\n' ' ')"
+fi
+# The same runs made with the design's seeds, one of them with its box flank x+ left
+# unmeasured (`repose measure --partial`): the round's table has the blank cell, and
+# unmeasured.json names the run, the flank, the observables and the reason.
+/usr/bin/python3 - "$LOOP" "$T/results/tiny" <<'PY'
+import csv, json, sys
+loop, results = sys.argv[1:]
+for i, p in enumerate(csv.DictReader(open(f"{loop}/round1/design.csv"))):
+    d = f"{results}/after/{p['run_id']}"
+    json.dump({"seed": int(p["seed"])}, open(f"{d}/run.json", "w"))
+    m = {"observables": {"angle": {"value": 30.0}, "fill_height": {"value": 0.05}}}
+    if i == 0:
+        m = {"observables": {"fill_height": {"value": 0.05}}, "unmeasured": [
+            {"field": "x+", "observables": ["angle", "angle_x1"], "reason": "flat bed"}]}
+    json.dump(m, open(f"{d}/measurement.json", "w"))
+PY
+out=$("$SNAKEMAKE" "$LOOP/round1/runs.csv" --cores 1 --allowed-rules round_runs --forcerun round_runs \
+  --configfile config/smoke.yaml config/loop_smoke.yaml "$WORK/test.yaml" "$T/rounds.yaml" 2>&1); rc=$?
+found=$(/usr/bin/python3 - "$LOOP" <<'PY' 2>&1
+import csv, json, sys
+loop = sys.argv[1]
+first = next(csv.DictReader(open(f"{loop}/round1/design.csv")))
+u = json.load(open(f"{loop}/round1/unmeasured.json"))
+rows = list(csv.DictReader(open(f"{loop}/round1/runs.csv")))
+ok = (u["unmeasured"] == [{"run_id": first["run_id"], "container": first["container"],
+                           "replicate": int(first["replicate"]), "field": "x+",
+                           "observables": ["angle", "angle_x1"], "reason": "flat bed"}]
+      and rows[0]["angle"] == "" and all(r["angle"] == "30.0" for r in rows[1:]))
+print("ok" if ok else f"{u} {[r['angle'] for r in rows]}")
+PY
+)
+if [ $rc -eq 0 ] && [ "$found" = ok ]; then
+  pass "loop rounds: a run's unmeasured flank leaves a blank cell and is listed in unmeasured.json"
+else
+  fail "loop rounds: a run's unmeasured flank leaves a blank cell and is listed in unmeasured.json" \
+    "rc=$rc: $found $(grep -m2 -i 'error' <<<"$out" | tr '\n' ' ')"
 fi
 # One more round allowed on the same folder: only round 3 is new (the others stay, runs and all).
 printf 'results: %s/results\nloop:\n  rounds: 3\n' "$T" > "$T/rounds.yaml"

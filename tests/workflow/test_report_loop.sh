@@ -41,6 +41,14 @@ held = section("root", "effect chosen", 0.244, 0.048, rounds=[{
     "chi_square_of_runs": 11.8, "held_out_rms_normalised_error": 1.22, "kept": True,
     "stopped": None, "damped": None, "held": [{"parameter": "rolling_friction", "bound": "lower",
                                                "value": 0.01, "unbounded_change": -0.2656}]}])
+# A round whose runs could not all be measured says so in the rounds table, with the reason.
+not_judged = section("root", "effect chosen", 0.244, 0.048, rounds=[{
+    "round": 1, "start": {"x1": 0.244, "x2": 0.048, "theta": 0.0},
+    "added": {"static_friction": 0.383, "rolling_friction": 0.01, "theta": 0.272},
+    "chi_square_of_runs": None, "held_out_rms_normalised_error": None, "kept": False,
+    "stopped": None, "damped": None, "held": [],
+    "not_judged": {"why": "not judged: 1 of its runs left a measured observable unmeasured "
+                          "(x: flat)", "unmeasured": []}}])
 # A candidate whose probes could not all be measured is named with the reason, not taken for
 # "no sensitivity runs".
 short = section("root", "residual within noise", 0.3, 0.05, unmeasured=[{
@@ -55,13 +63,15 @@ print("edge:", "Weak evidence" in edge and "off by 4.75 measured sds" in edge
       and "material allows" not in design_edge,
       "inside:", "Weak evidence" in inside, "root:", "Weak evidence" in root,
       "chosen:", "Weak evidence" in chosen,
-      "held:", "held at μr = 0.01 (unbounded step: -0.266)" in held,
+      "held:", "held at μr = 0.01 (unbounded step: -0.266)" in held
+      and "its runs not judged: 1 of its runs left a measured observable unmeasured (x: flat)"
+      in not_judged and "its runs not judged" not in held,
       "unmeasured:", "Not scored, because their probes could not all be measured: cohesion "
       "(sens.csv: field &#x27;angle&#x27;" in short and "No sensitivity runs" not in short
       and "Not scored" not in root)
 PY
 )
 [ "$out" = "edge: True design edge: True inside: False root: False chosen: False held: True unmeasured: True" ] \
-  && pass "report: 'within noise' at the design box's edge is weak evidence: at mu_s 0.5, the material's limit, a sign of a missing effect; at mu_r 0.09, extend the design; nothing inside the box, at a root, or with an effect chosen; a round held in the box says so; a candidate whose probes fell short is named with the reason" \
+  && pass "report: 'within noise' at the design box's edge is weak evidence: at mu_s 0.5, the material's limit, a sign of a missing effect; at mu_r 0.09, extend the design; nothing inside the box, at a root, or with an effect chosen; a round held in the box says so, and so does one whose runs could not all be measured; a candidate whose probes fell short is named with the reason" \
   || fail "report: weak evidence at the box's edge" "$out"
 finish

@@ -158,7 +158,8 @@ checkpoint recalibrate:
         "../scripts/write_recalibration.py"
 
 
-# The runs of round k as `repose discrepancy` reads a verification.
+# The runs of round k as `repose discrepancy` reads a verification, and what of them could not
+# be measured (a heap the recalibrated model left with a flat flank).
 rule round_runs:
     input:
         design=f"{LOOP}/round{{round}}/design.csv",
@@ -166,6 +167,8 @@ rule round_runs:
     output:
         table=f"{LOOP}/round{{round}}/runs.csv",
         table_m=m(f"{LOOP}/round{{round}}/runs.csv"),
+        unmeasured=f"{LOOP}/round{{round}}/unmeasured.json",
+        unmeasured_m=m(f"{LOOP}/round{{round}}/unmeasured.json"),
     log:
         f"{R}/logs/loop/round{{round}}/runs.log",
     benchmark:
@@ -181,13 +184,15 @@ def previous_round(wildcards):
 
 
 # Round k >= 2: the residual of round k - 1's runs, with the chosen effect as the only
-# candidate, gives the next step.
+# candidate, gives the next step. Runs that left a measured observable unmeasured are not
+# judged (run_discrepancy.py): their chi^2 would be over fewer observables than their anchor's.
 rule round_discrepancy:
     input:
         root=f"{LOOP}/root.json",
         previous=lambda wc: f"{previous_round(wc)}/recalibration.json",
         measured=MEASURED,
         verify=lambda wc: f"{previous_round(wc)}/runs.csv",
+        unmeasured=lambda wc: f"{previous_round(wc)}/unmeasured.json",
         sensitivity=f"{LOOP}/sensitivity.csv",
         fits=loop_fits,
         engine=ancient(ENGINE),

@@ -76,9 +76,10 @@ rule measure:
     params:
         engine=ENGINE,
         engine_measurement_sha256=ENGINE_MEASUREMENT_SHA256,
-        # A loop probe is a model the calibration never saw: a flank it leaves flat is left out
-        # (docs/measurement.md, --partial), and repose discrepancy accounts for the blank cell.
-        partial=lambda wc: wc.stage == "loop",
+        # A loop probe or a recalibrated model is a model the calibration never saw: a flank it
+        # leaves flat is left out (docs/measurement.md, --partial). repose discrepancy accounts
+        # for a probe's blank cell; a round with one is not judged, and so not kept.
+        partial=lambda wc: wc.stage in ("loop", "after"),
     log:
         f"{R}/logs/measure/{{stage}}/{{run_id}}.log",
     benchmark:

@@ -16,7 +16,7 @@ import sys
 
 sys.path.insert(0, snakemake.scriptdir)
 from provenance import Job, atomic_output, write_json  # noqa: E402
-from recalibration_chain import anchors, last_kept  # noqa: E402
+from recalibration_chain import anchors, last_kept, runs_chi_square  # noqa: E402
 
 job = Job(snakemake)
 p, i = snakemake.params, snakemake.input
@@ -54,12 +54,14 @@ for path in i.recalibrations:
 # fit better than those of the last kept model (Gauss-Newton with the step accepted only when
 # the objective falls, a rejected one retried at half its length); the model after the loop is
 # the last one kept.
-chi2, gate = [], None
+chi2, gate, not_judged = [], None, []
 for path in i.discrepancies:
     with open(path) as f:
-        chi = json.load(f)["chi_square"]
-    chi2.append(chi["at_root"]["value"])
-    gate = chi["after_refit"] if gate is None else gate  # the test at the root decided the loop
+        d = json.load(f)
+    chi2.append(runs_chi_square(d))  # +inf: runs not all measured, not judged
+    not_judged.append(None if d.get("judged", True) else
+                      {"why": d["decision"]["verdict"], "unmeasured": d["unmeasured"]})
+    gate = d["chi_square"]["after_refit"] if gate is None else gate  # the root's test decided
 chain = anchors(chi2[:len(round_tables) + 1])
 kept = last_kept(chi2[:len(round_tables) + 1])
 final = kept
@@ -119,9 +121,12 @@ rec = recalibrations[kept - 1] if kept else recalibrations[0]
 outcome, verdict, added = rec["outcome"], rec["verdict"], rec["added"]
 if rejected:
     outcome, added = "repair rejected", None
+    unmeasurable = any(not_judged[1:len(round_tables) + 1])
     verdict += (f" Repair rejected: the runs with '{rec['chosen']}' added fit the measured data "
-                f"no better than the model without it (chi2 "
-                + ", ".join(f"{c:.3g}" for c in chi2[1:len(round_tables) + 1])
+                + ("no better than the model without it, or could not all be measured"
+                   if unmeasurable else "no better than the model without it") + " (chi2 "
+                + ", ".join(f"{c:.3g}" if math.isfinite(c) else "not measured"
+                            for c in chi2[1:len(round_tables) + 1])
                 + f" against {chi2[0]:.3g}); the model is left unchanged.")
 summary = {"outcome": outcome, "verdict": verdict, "chosen": rec["chosen"],
            "added": added, "clamped": rec["clamped"], "root": rec["root"],
@@ -133,7 +138,8 @@ for r, table in zip(recalibrations, round_tables + [None]):
     entry = {"round": k, "start": r["start"], "added": r["added"],
              "clamped": r["clamped"], "stopped": r["stopped"], "residual_here": r["residual_here"],
              "damped": r.get("damped"), "held": r.get("held", []),
-             "chi_square_of_runs": chi2[k] if table is not None else None,
+             "chi_square_of_runs": nan_to_none(chi2[k]) if table is not None else None,
+             "not_judged": not_judged[k] if table is not None else None,
              "kept": table is not None and chain[k - 1][1]}
     if table is not None and r["added"]:
         entry["held_out_rms_normalised_error"] = nan_to_none(rms("after", "held-out",

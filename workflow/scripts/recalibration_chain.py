@@ -6,7 +6,18 @@ refitted; chi2[j] that of round j's runs. A round's step is kept when its runs f
 those of its anchor, the last point kept before it (the root for round 1); a rejected step is
 retried at half the distance from the same anchor. Both the recalibration (where the next
 round goes) and the loop's errors (which model is the one after) read the chain from here.
+
+A round whose runs left an observable the variety measured unmeasured (a flat flank) is not
+judged: its chi^2 would be over fewer observables than its anchor's, so it counts as +inf and
+its step is never kept (run_discrepancy.py writes why).
 """
+import math
+
+
+def runs_chi_square(discrepancy):
+    """chi^2 as they stand of the runs a discrepancy.json judged; +inf for runs not judged."""
+    at = discrepancy["chi_square"]["at_root"]
+    return math.inf if at is None else at["value"]
 
 
 def anchors(chi2):

@@ -168,7 +168,9 @@ def loop_section(discrepancy, before_after, summary, root_choice, roots):
                  html.escape("; ".join(filter(None, [
                      r["stopped"] or (f"half a step: {r['damped']['why']}"
                                       if r.get("damped") else ""),
-                     _step_held(r.get("held", []))])))] for r in rounds]
+                     _step_held(r.get("held", [])),
+                     f"its runs {r['not_judged']['why']}" if r.get("not_judged") else ""])))]
+                for r in rounds]
         out.append("<h3>Recalibration rounds</h3>" + table(
             ["round", "from (μs, μr, θ)", "to (μs, μr, θ)", "χ² of its runs",
              "held-out RMS error / sd", "kept", "damped, held or stopped"], rows, left=0)
@@ -176,8 +178,9 @@ def loop_section(discrepancy, before_after, summary, root_choice, roots):
               "Round 1 adds the effect; each later round is one more Gauss–Newton step from the "
               "runs of the round before, with the same sensitivities. A round is kept only when "
               "its runs fit the measured data better (lower χ², nothing refitted) than the last "
-              "model kept; a step that does not is tried again at half its length from that "
-              "model. With <code>loop.step_box: design</code> a step is refitted with μs, μr "
+              "model kept; a step that does not, or whose runs leave an observable the variety "
+              "measured unmeasurable (a flat flank), is tried again at half its length from "
+              "that model. With <code>loop.step_box: design</code> a step is refitted with μs, μr "
               "held inside the design's range where it would leave it: beyond it the "
               "sensitivities are extrapolated surfaces. The rounds stop at a kept residual "
               "within noise"

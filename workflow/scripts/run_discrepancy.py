@@ -11,13 +11,27 @@ mu_s, mu_r and theta were fitted to these measured data, so its chi^2 as it stan
 
 With loop.step_box "design", every augmented fit is also made with mu_s, mu_r after its step
 held inside the design's range (`--step-box`): the step the recalibration takes; with
-loop.choice "in_box" the eligible candidate whose fit held there is closest is chosen."""
+loop.choice "in_box" the eligible candidate whose fit held there is closest is chosen.
+
+A round's runs that left an observable the variety measured unmeasured (round_runs'
+unmeasured.json) are not judged: nothing is run, and the discrepancy.json says why, with
+chi_square.at_root null, so the round counts as worse than its anchor (recalibration_chain.py)."""
 import csv
 import json
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from provenance import Job, atomic_output  # noqa: E402
+from provenance import Job, atomic_output, write_json  # noqa: E402
+
+
+def measured_left_out(measured_path, unmeasured_path):
+    """The entries of unmeasured.json that take away an observable the variety measured."""
+    with open(measured_path) as f:
+        measured = {(r["container"], r["observable"]) for r in csv.DictReader(f)}
+    with open(unmeasured_path) as f:
+        entries = json.load(f)["unmeasured"]
+    return [u for u in entries if any((u["container"], o) in measured for o in u["observables"])]
+
 
 job = Job(snakemake)
 p, i = snakemake.params, snakemake.input
@@ -36,6 +50,18 @@ if "previous" in i.keys():
     sensitivity = snakemake.output.sensitivity
     with atomic_output(sensitivity) as f:
         csv.writer(f, lineterminator="\n").writerows([rows[0]] + keep)
+    left_out = measured_left_out(i.measured, i.unmeasured)
+    if left_out:
+        runs = sorted({u["run_id"] for u in left_out})
+        why = (f"not judged: {len(runs)} of its runs left a measured observable unmeasured ("
+               + "; ".join(f"{u['run_id']} {u['field']}: {u['reason']}" for u in left_out) + ")")
+        write_json(snakemake.output.discrepancy, {
+            "judged": False, "unmeasured": left_out, "inputs": {"alpha": p.alpha},
+            "chi_square": {"at_root": None, "after_refit": None}, "candidates": [],
+            "decision": {"outcome": "not judged", "chosen": None, "verdict": why}})
+        job.log(why)
+        job.finish()
+        sys.exit(0)
 cmd = [p.engine, "discrepancy", "--measured", i.measured, "--verification", i.verify,
        "--root", f"{point[0]!r},{point[1]!r}", "--alpha", repr(p.alpha),
        "--out", snakemake.output.discrepancy]

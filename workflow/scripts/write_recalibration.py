@@ -34,7 +34,7 @@ import sys
 sys.path.insert(0, snakemake.scriptdir)
 from loop_points import LOOP_FIELDS, after_points  # noqa: E402
 from provenance import Job, atomic_output, write_json  # noqa: E402
-from recalibration_chain import anchors  # noqa: E402
+from recalibration_chain import anchors, runs_chi_square  # noqa: E402
 
 
 
@@ -72,7 +72,7 @@ discrepancies = [load(path) for path in i.discrepancies]
 recalibrations = [load(path) for path in i.recalibrations]  # rounds 1 .. k - 1
 d = discrepancies[-1]
 decision = d["decision"]
-chi2 = [x["chi_square"]["at_root"]["value"] for x in discrepancies]
+chi2 = [runs_chi_square(x) for x in discrepancies]
 previous = recalibrations[-1] if recalibrations else None
 root_point = {"x1": root["x1"], "x2": root["x2"],
               "effect": previous["added"]["effect"] if previous else decision["chosen"],
@@ -108,9 +108,12 @@ if k == 1 and not decision["chosen"]:
     rec["stopped"] = "nothing chosen"
 elif not kept:
     against = f"round {anchor_round}'s" if anchor_round else "the verification's at the root"
-    rec["damped"] = {"from_round": anchor_round,
-                     "why": f"round {k - 1}'s step made the fit worse: chi2 of its runs "
-                            f"{chi2[k - 1]:.3g} against {chi2[anchor_round]:.3g}, {against}"}
+    if d.get("judged", True):
+        why = (f"round {k - 1}'s step made the fit worse: chi2 of its runs {chi2[k - 1]:.3g} "
+               f"against {chi2[anchor_round]:.3g}, {against}")
+    else:  # a heap it left unmeasurable: no fit to compare, so no better fit shown
+        why = f"round {k - 1}'s step is {d['decision']['verdict']}"
+    rec["damped"] = {"from_round": anchor_round, "why": why}
 elif k > 1 and (d["chi_square"]["at_root"]["p"] or 0.0) >= d["inputs"]["alpha"]:
     at = d["chi_square"]["at_root"]
     rec["stopped"] = (f"round {k - 1}'s residual is within noise as it stands: chi2 = "

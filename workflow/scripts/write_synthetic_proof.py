@@ -61,7 +61,7 @@ for answer_path, summary_path in zip(snakemake.input.answers, snakemake.input.su
                   "verdict": s["verdict"], "held_out_rms_normalised_error": h,
                   "rounds": [{k: r.get(k) for k in ("round", "chi_square_of_runs",
                                                      "held_out_rms_normalised_error", "kept",
-                                                     "stopped")} for r in s["rounds"]],
+                                                     "stopped", "not_judged")} for r in s["rounds"]],
                   "checks": checks, "pass": all(c["pass"] for c in checks)})
 
 
