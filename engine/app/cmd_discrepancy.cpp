@@ -1,5 +1,6 @@
 // repose discrepancy: is the verification residual beyond noise, and can a candidate effect
 // that the base model lacks explain it? (DESIGN.md §7)
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <optional>
@@ -29,6 +30,7 @@ constexpr const char* kUsage =
                           [--fit-sensitivity D1,D2] [--alpha 0.05] [--calibrated K]
                           [--fitted K] [--base-refit linear|surfaces --box a1,b1,a2,b2]
                           [--step-box a1,b1,a2,b2] [--choose unbounded|in-box]
+                          [--strength-range NAME=LO,HI]... [--strength NAME=THETA]...
                           [--null-draws 4000]
 
 Residual (measured mean - verification mean) on every observable both files have, with its
@@ -50,7 +52,11 @@ fitted surfaces themselves, nonlinearly, inside the box a1 <= mu_s <= b1, a2 <= 
 one linear step about the root. --step-box a1,b1,a2,b2 (needs --root and calibration
 sensitivities): each candidate's augmented fit is made again with mu_s, mu_r after its step held
 in the box (augmented_in_box), for a recalibration step that stays where the surfaces were
-fitted. --choose in-box (needs --step-box): of the eligible candidates the one whose fit held
+fitted. --strength-range NAME=LO,HI (with --step-box; LO or HI may be left empty, unbounded):
+candidate NAME's step in the box also holds its strength theta within [LO, HI], what the engine
+accepts and is plausible, rather than leave it to be clamped after mu_s, mu_r were fitted for
+it; --strength NAME=THETA: the strength the verification runs were made at (default 0).
+--choose in-box (needs --step-box): of the eligible candidates the one whose fit held
 in the box is closest is chosen; the default, unbounded, takes the lowest AIC of the unbounded
 fits. --null-draws N: the refit's p-values (the gate's and each
 candidate's) come from N parametric bootstrap draws of the replicates under "no model-form
@@ -83,6 +89,55 @@ FactorBox parse_box(const std::string& text, const std::string& option) {
     throw repose::InputError("command line", option,
                              "expected a1,b1,a2,b2 with a1 < b1 and a2 < b2, got '" + text + "'");
   return {{v[0], v[2]}, {v[1], v[3]}};
+}
+
+// --strength-range NAME=LO,HI and --strength NAME=THETA, for candidates the sensitivities have
+// (scored or not: a round's table may hold one whose probes fell short).
+std::vector<StrengthRange> parse_strength_ranges(const repose::app::Options& opts,
+                                                 const std::optional<SensitivitySplit>& split) {
+  const auto known = [&](const std::string& name) {
+    if (!split) return false;
+    for (const auto* list : {&split->candidates, &split->unmeasured})
+      for (const auto& c : *list)
+        if (c.parameter == name) return true;
+    return false;
+  };
+  std::vector<StrengthRange> ranges;
+  for (const auto& text : opts.all("strength-range")) {
+    const auto [name, bounds] = repose::app::split_assignment(text, "--strength-range");
+    const auto comma = bounds.find(',');
+    if (comma == std::string::npos || bounds.find(',', comma + 1) != std::string::npos)
+      throw repose::InputError("command line", "--strength-range",
+                               "expected NAME=LO,HI (LO or HI may be empty), got '" + text + "'");
+    StrengthRange r{name};
+    const std::string lo = bounds.substr(0, comma), hi = bounds.substr(comma + 1);
+    if (!lo.empty()) r.lower = repose::app::parse_number(lo, "--strength-range");
+    if (!hi.empty()) r.upper = repose::app::parse_number(hi, "--strength-range");
+    if (!(r.lower < r.upper))
+      throw repose::InputError("command line", "--strength-range",
+                               "'" + text + "': LO must be below HI");
+    if (!known(name))
+      throw repose::InputError("command line", "--strength-range",
+                               "'" + name + "' is not a candidate of the sensitivities");
+    for (const auto& other : ranges)
+      if (other.parameter == name)
+        throw repose::InputError("command line", "--strength-range", "'" + name + "' given twice");
+    ranges.push_back(r);
+  }
+  for (const auto& text : opts.all("strength")) {
+    const auto [name, value] = repose::app::split_assignment(text, "--strength");
+    auto it = std::find_if(ranges.begin(), ranges.end(),
+                           [&](const StrengthRange& r) { return r.parameter == name; });
+    if (it == ranges.end())
+      throw repose::InputError("command line", "--strength",
+                               "'" + name + "' has no --strength-range");
+    it->from = repose::app::parse_number(value, "--strength");
+    if (!(it->from >= it->lower && it->from <= it->upper))
+      throw repose::InputError(
+          "command line", "--strength",
+          fmt::format("'{}': the runs' strength {} lies outside its range", name, it->from));
+  }
+  return ranges;
 }
 
 // --base-refit surfaces: mu_s, mu_r refitted on the surfaces, inside the box.
@@ -174,7 +229,7 @@ int run_discrepancy(const std::vector<std::string>& args) {
       args,
       {"measured", "verification", "sensitivity", "root", "fit-sensitivity", "alpha", "calibrated",
        "fitted", "base-refit", "box", "step-box", "choose", "null-draws", "out"},
-      {"fit"});
+      {"fit", "strength-range", "strength"});
   if (opts.help()) {
     fmt::print("{}", kUsage);
     return 0;
@@ -266,6 +321,10 @@ int run_discrepancy(const std::vector<std::string>& args) {
     throw repose::InputError(sens_path.value_or("command line"), "parameter",
                              "--step-box needs sensitivities to both static_friction and "
                              "rolling_friction");
+  if (!step_box && (!opts.all("strength-range").empty() || !opts.all("strength").empty()))
+    throw repose::InputError("command line", "--strength-range",
+                             "only with --step-box: it bounds the step held in the box");
+  if (step_box) step_box->strengths = parse_strength_ranges(opts, split);
   auto splits = error_splits(surfaces, root, residuals);
   DiscrepancyReport report =
       analyse(std::move(residuals), std::move(split), sens_path.value_or("--fit-sensitivity"),
@@ -288,6 +347,8 @@ int run_discrepancy(const std::vector<std::string>& args) {
       {"box", opts.get("box") ? json(*opts.get("box")) : json(nullptr)},
       {"step_box", opts.get("step-box") ? json(*opts.get("step-box")) : json(nullptr)},
       {"choose", options.choose_in_box ? "in-box" : "unbounded"},
+      {"strength_ranges", opts.all("strength-range")},
+      {"strengths", opts.all("strength")},
       {"null_draws", null_options.draws},
       {"null_seed", null_options.seed}};
   doc["engine_version"] = repose::engine_version();

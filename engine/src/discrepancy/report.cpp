@@ -124,6 +124,12 @@ json after_refit_json(const Attribution& a) {
 
 }  // namespace
 
+const StrengthRange* StepBox::strength_of(const std::string& parameter) const {
+  for (const auto& s : strengths)
+    if (s.parameter == parameter) return &s;
+  return nullptr;
+}
+
 DiscrepancyReport analyse(ResidualSet residuals, std::optional<SensitivitySplit> sensitivities,
                           const std::string& sensitivity_source, const DecisionOptions& options,
                           std::optional<Relinearisation> relinearisation,
@@ -171,15 +177,19 @@ DiscrepancyReport analyse(ResidualSet residuals, std::optional<SensitivitySplit>
       Eigen::MatrixXd design(r.size(), 3);
       design << j, candidates[k].change;
       constexpr double kInf = std::numeric_limits<double>::infinity();
-      Eigen::Vector3d lower = Eigen::Vector3d::Constant(-kInf);  // the strength: unbounded
+      Eigen::Vector3d lower = Eigen::Vector3d::Constant(-kInf);
       Eigen::Vector3d upper = Eigen::Vector3d::Constant(kInf);
-      for (int c = 0; c < 2; ++c) {
-        const double delta = report.sensitivities->calibration[c].delta;
-        const double to_lower = (step_box->box.lower[c] - about[c]) / delta;
-        const double to_upper = (step_box->box.upper[c] - about[c]) / delta;
+      // A coefficient counts steps of its delta; the bounds in steps from where the runs are.
+      const auto hold = [&](int c, double delta, double from, double lo, double hi) {
+        const double to_lower = (lo - from) / delta, to_upper = (hi - from) / delta;
         lower[c] = std::min(to_lower, to_upper);
         upper[c] = std::max(to_lower, to_upper);
-      }
+      };
+      for (int c = 0; c < 2; ++c)
+        hold(c, report.sensitivities->calibration[c].delta, about[c], step_box->box.lower[c],
+             step_box->box.upper[c]);
+      if (const auto* range = step_box->strength_of(candidates[k].name))
+        hold(2, deltas[k], range->from, range->lower, range->upper);
       report.steps_in_box.push_back(bounded_least_squares(r, weights, design, lower, upper));
     }
     report.step_box = std::move(step_box);
@@ -295,6 +305,12 @@ json to_json(const DiscrepancyReport& report) {
                                                                               : json("upper");
         const auto& box = report.step_box->box;
         in_box["box"] = {box.lower[0], box.upper[0], box.lower[1], box.upper[1]};
+        const auto* range = report.step_box->strength_of(s.parameter);
+        const auto bound = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+        in_box["strength_range"] = range ? json{{"lower", bound(range->lower)},
+                                                {"upper", bound(range->upper)},
+                                                {"from", range->from}}
+                                         : json(nullptr);
         entry["augmented_in_box"] = in_box;
       }
     }

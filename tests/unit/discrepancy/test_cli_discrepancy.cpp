@@ -258,10 +258,9 @@ TEST_CASE("repose discrepancy names the hidden effect and recovers its strength"
         std::string::npos);
 }
 
-TEST_CASE("repose discrepancy --step-box holds the step's mu_s, mu_r inside the box",
-          "[discrepancy][cli]") {
-  cli::Workdir w("step_box");
-  // Flat surfaces, for --root (the step's start) and the error split alone.
+// Flat surfaces written into w, as --fit options: for --root (a step's start) and the error
+// split alone.
+std::string flat_fits(cli::Workdir& w) {
   std::string fits;
   for (std::size_t i = 0; i < kObs.size(); ++i) {
     json cov = json::array();
@@ -273,7 +272,13 @@ TEST_CASE("repose discrepancy --step-box holds the step's mu_s, mu_r inside the 
                       .dump());
     fits += fmt::format(" --fit {}={}", kObs[i].container, w.path(name));
   }
-  const std::string cmd = write_known_case(w) + fits + " --root 0.3,0.05";
+  return fits;
+}
+
+TEST_CASE("repose discrepancy --step-box holds the step's mu_s, mu_r inside the box",
+          "[discrepancy][cli]") {
+  cli::Workdir w("step_box");
+  const std::string cmd = write_known_case(w) + flat_fits(w) + " --root 0.3,0.05";
   // The free step goes to mu_s 0.3 + 0.02, mu_r 0.05 - 0.006.
   REQUIRE(w.repose(cmd + " --step-box 0.1,0.5,0.01,0.09").exit_code == 0);
   const json wide = json::parse(w.read("d.json"));
@@ -332,6 +337,78 @@ TEST_CASE("repose discrepancy --step-box holds the step's mu_s, mu_r inside the 
     CHECK(refused.exit_code == 2);
     CHECK(refused.err.find("field '--choose'") != std::string::npos);
   }
+}
+
+TEST_CASE("repose discrepancy --strength-range holds the step's strength and refits mu_s, mu_r",
+          "[discrepancy][cli]") {
+  cli::Workdir w("strength_range");
+  const std::string cmd =
+      write_known_case(w) + flat_fits(w) + " --root 0.3,0.05 --step-box " + "0.1,0.5,0.01,0.09";
+  // The exact fit needs cohesion 300 J/m^3 (3 steps of 100): held at 200, mu_s and mu_r must be
+  // those that fit best with the strength the model will get, weighted least squares on
+  // r - 2 s with weights 1 / se^2, solved here from the file's own residuals and sensitivities.
+  const auto run = w.repose(cmd + " --strength-range cohesion=0,200");
+  INFO(run.err);
+  REQUIRE(run.exit_code == 0);
+  const json d = json::parse(w.read("d.json"));
+  const json& c = d["candidates"][0];
+  REQUIRE(c["parameter"] == "cohesion");
+  const json& held = c["augmented_in_box"];
+  CHECK(held["parameters"][2]["change"].get<double>() == Approx(200.0).epsilon(1e-12));
+  CHECK(held["parameters"][2]["at_bound"] == "upper");
+  CHECK(held["strength_range"] == json{{"lower", 0.0}, {"upper", 200.0}, {"from", 0.0}});
+  double a11 = 0, a12 = 0, a22 = 0, b1 = 0, b2 = 0;
+  for (std::size_t i = 0; i < d["residuals"].size(); ++i) {
+    const double wi = 1.0 / std::pow(d["residuals"][i]["se"].get<double>(), 2);
+    const double j1 = d["calibration"][0]["change"][i], j2 = d["calibration"][1]["change"][i];
+    const double r =
+        d["residuals"][i]["residual"].get<double>() - 2.0 * c["change"][i].get<double>();
+    a11 += wi * j1 * j1, a12 += wi * j1 * j2, a22 += wi * j2 * j2, b1 += wi * j1 * r,
+        b2 += wi * j2 * r;
+  }
+  const double det = a11 * a22 - a12 * a12;
+  const double steps_static = (a22 * b1 - a12 * b2) / det;
+  const double steps_rolling = (a11 * b2 - a12 * b1) / det;
+  CHECK(held["parameters"][0]["steps"].get<double>() == Approx(steps_static).epsilon(1e-9));
+  CHECK(held["parameters"][1]["steps"].get<double>() == Approx(steps_rolling).epsilon(1e-9));
+  CHECK(held["parameters"][0]["at_bound"].is_null());
+  CHECK(held["parameter_count"] == 2);
+  // Not what the unbounded fit gives mu_s, which is left as it was.
+  CHECK(std::abs(steps_static - kStepsStatic) > 0.05);
+  CHECK(c["augmented"]["parameters"][2]["change"].get<double>() == Approx(300.0).epsilon(1e-9));
+
+  // From runs made at cohesion 150, the same range leaves a step of 50.
+  REQUIRE(w.repose(cmd + " --strength-range cohesion=0,200 --strength cohesion=150").exit_code ==
+          0);
+  const json from = json::parse(w.read("d.json"));
+  const json& step = from["candidates"][0]["augmented_in_box"];
+  CHECK(step["parameters"][2]["change"].get<double>() == Approx(50.0).epsilon(1e-12));
+  CHECK(step["parameters"][2]["at_bound"] == "upper");
+  CHECK(step["strength_range"]["from"] == 150.0);
+  // A range the fit does not reach changes nothing; an open side is unbounded.
+  REQUIRE(w.repose(cmd + " --strength-range cohesion=,1000").exit_code == 0);
+  const json open = json::parse(w.read("d.json"));
+  const json& free = open["candidates"][0]["augmented_in_box"];
+  CHECK(free["parameters"][2]["change"].get<double>() == Approx(300.0).epsilon(1e-9));
+  CHECK(free["parameters"][2]["at_bound"].is_null());
+  CHECK(free["strength_range"]["lower"].is_null());
+  CHECK(open["inputs"]["strength_ranges"] == json::array({"cohesion=,1000"}));
+
+  for (const auto& [bad, field] : std::vector<std::pair<std::string, std::string>>{
+           {" --strength-range cohesion=200,0", "--strength-range"},
+           {" --strength-range cohesion=0", "--strength-range"},
+           {" --strength-range nonsense=0,1", "--strength-range"},
+           {" --strength-range cohesion=0,1 --strength-range cohesion=0,2", "--strength-range"},
+           {" --strength cohesion=10", "--strength"},
+           {" --strength-range cohesion=0,200 --strength cohesion=300", "--strength"}}) {
+    const auto refused = w.repose(cmd + bad);
+    INFO(bad);
+    CHECK(refused.exit_code == 2);
+    CHECK(refused.err.find("field '" + field + "'") != std::string::npos);
+  }
+  const auto no_box = w.repose(write_known_case(w) + " --strength-range cohesion=0,200");
+  CHECK(no_box.exit_code == 2);
+  CHECK(no_box.err.find("field '--strength-range'") != std::string::npos);
 }
 
 // The sensitivity table with the `observable` cell (column `column`) of `parameter`'s rows for

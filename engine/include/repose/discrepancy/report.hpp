@@ -1,6 +1,7 @@
 // The whole discrepancy analysis of one verification, and its JSON form (what
 // `repose discrepancy` writes; docs/discrepancy.md lists the keys).
 #pragma once
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,12 +31,26 @@ struct Relinearisation {
   bool on_boundary = false;
 };
 
+// Where a step may take a candidate's strength theta: [lower, upper] (either may be infinite),
+// `from` the strength the verification runs were made at. Why: a strength beyond what the engine
+// accepts, or beyond the candidate's plausible limit, cannot be run; clamping it after the fit
+// leaves mu_s, mu_r fitted for a strength the model never gets.
+struct StrengthRange {
+  std::string parameter;
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
+  double from = 0;
+};
+
 // Where a recalibration step may take mu_s, mu_r (bounded_least_squares.hpp): `from` is the
 // point the fits' changes are counted from (--root), `box` what the point after the step must
 // stay in (the design's range, where the surfaces that give the step's Jacobian were fitted).
+// A candidate without a strength range has its strength unbounded in the box.
 struct StepBox {
   Eigen::Vector2d from;
   FactorBox box;
+  std::vector<StrengthRange> strengths;
+  const StrengthRange* strength_of(const std::string& parameter) const;
 };
 
 struct DiscrepancyReport {
@@ -46,8 +61,8 @@ struct DiscrepancyReport {
   std::vector<ErrorSplit> error_splits;
   std::optional<Relinearisation> relinearisation;  // none: the linear step about the root
   std::optional<StepBox> step_box;
-  // Per candidate, with a step box: its augmented fit with mu_s, mu_r held in the box (the
-  // strength unbounded); none where the candidate has no augmented fit.
+  // Per candidate, with a step box: its augmented fit with mu_s, mu_r held in the box (and its
+  // strength in its range, if it has one); none where the candidate has no augmented fit.
   std::vector<std::optional<BoundedFit>> steps_in_box;
 };
 
