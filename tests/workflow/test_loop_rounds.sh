@@ -20,10 +20,10 @@ scratch_setup
 printf 'results: %s/results\nloop:\n  rounds: 2\n' "$T" > "$T/rounds.yaml"
 LOOP=$T/results/tiny/loop
 mkdir -p "$LOOP/round1" "$LOOP/round2" "$LOOP/round3"
-write_inputs() {  # chi^2 of round 2's runs
-/usr/bin/python3 - "$LOOP" "$1" <<'PY'
+write_inputs() {  # chi^2 of round 2's runs; "held": the step in the box holds size_std at 0.3
+/usr/bin/python3 - "$LOOP" "$1" "${2:-}" <<'PY'
 import json, sys
-loop, chi2_round2 = sys.argv[1], float(sys.argv[2])
+loop, chi2_round2, held_strength = sys.argv[1], float(sys.argv[2]), sys.argv[3] == "held"
 
 
 def discrepancy(chi2, chosen, in_box=False):
@@ -37,6 +37,9 @@ def discrepancy(chi2, chosen, in_box=False):
             {"parameter": "static_friction", "change": 0.01, "change_se": 0.0, "at_bound": "upper"},
             {"parameter": "rolling_friction", "change": -0.01, "change_se": 0.006, "at_bound": None},
             {"parameter": "size_std", "change": 0.5, "change_se": 0.12, "at_bound": None}]}
+        if held_strength:  # as `repose discrepancy --strength-range size_std=0,0.3` writes it
+            cand["augmented_in_box"]["parameters"][2].update(change=0.3, at_bound="upper")
+            cand["augmented_in_box"]["strength_range"] = {"lower": 0.0, "upper": 0.3, "from": 0.0}
     return {"inputs": {"alpha": 0.05},
             "chi_square": {"at_root": {"value": chi2, "dof": 2, "p": 0.01},
                            "after_refit": {"value": chi2, "dof": 0, "p": None,
@@ -119,6 +122,10 @@ if scenario == "worse":
           "loop rounds: after a rejected repair, the model after is the model before",
           [(r["before_mean"], r["after_mean"]) for r in rows])
 elif scenario == "unmeasured":
+    check({"parameter": "size_std", "bound": "upper", "value": 0.3, "unbounded_change": 0.5}
+          in r1["held"] and r1["clamped"] == [] and abs((r1["added"] or {}).get("theta", 0) - 0.3) < 1e-12,
+          "loop rounds: a strength held in its range by the step in the box is recorded as held, "
+          "not clamped", {"held": r1["held"], "clamped": r1["clamped"], "added": r1["added"]})
     nj = s["rounds"][0].get("not_judged") or {}
     check(s["rounds"][0]["kept"] is False and s["rounds"][0]["chi_square_of_runs"] is None
           and [u["run_id"] for u in nj.get("unmeasured", [])] == ["acrylic_box-after1-x-2"]
@@ -173,7 +180,8 @@ PY
     --configfile config/smoke.yaml config/loop_smoke.yaml "$WORK/test.yaml" "$T/rounds.yaml" 2>&1
 }
 for scenario in worse better unmeasured; do
-  write_inputs "$([ $scenario = worse ] && echo 7.0 || echo 4.0)"
+  write_inputs "$([ $scenario = worse ] && echo 7.0 || echo 4.0)" \
+    "$([ $scenario = unmeasured ] && echo held)"
   if [ $scenario = unmeasured ]; then
     out=$(not_judged_inputs); rc=$?
     if [ $rc -ne 0 ] || [ ! -s "$LOOP/round2/discrepancy.json" ]; then

@@ -190,6 +190,8 @@ DESIGN = design_points(config["variety"], config["design"])
 DESIGN_BOUNDS = [bound(config["design"][factor])
                  for factor in ("static_friction", "rolling_friction") for bound in (min, max)]
 DESIGN_BOX = ",".join(repr(float(b)) for b in DESIGN_BOUNDS)
+# The largest |theta| a recalibration may move a candidate to (loop.candidates' optional limit).
+STRENGTH_LIMITS = {c["effect"]: c["limit"] for c in config["loop"]["candidates"] if "limit" in c}
 DESIGN_BY_ID = {p["run_id"]: p for p in DESIGN}
 
 

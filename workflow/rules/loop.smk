@@ -101,6 +101,7 @@ rule discrepancy:
         step_box=config["loop"]["step_box"],
         choice=config["loop"]["choice"],
         box=DESIGN_BOX,
+        limits=STRENGTH_LIMITS,
     log:
         f"{R}/logs/loop/discrepancy.log",
     benchmark:
@@ -145,7 +146,7 @@ checkpoint recalibrate:
         variety=config["variety"],
         containers=CONTAINERS,
         replicates=config["loop"]["after_replicates"],
-        limits={c["effect"]: c["limit"] for c in config["loop"]["candidates"] if "limit" in c},
+        limits=STRENGTH_LIMITS,
         engine=ENGINE,
         engine_sha256=ENGINE_SHA256,
     log:
@@ -208,6 +209,7 @@ rule round_discrepancy:
         steps=config["loop"]["steps"],
         step_box=config["loop"]["step_box"],
         box=DESIGN_BOX,
+        limits=STRENGTH_LIMITS,
     log:
         f"{R}/logs/loop/round{{round}}/discrepancy.log",
     benchmark:

@@ -10,7 +10,8 @@ mu_s, mu_r and theta were fitted to these measured data, so its chi^2 as it stan
 "within noise" stop) is on n - 3 degrees of freedom (`--fitted 3`).
 
 With loop.step_box "design", every augmented fit is also made with mu_s, mu_r after its step
-held inside the design's range (`--step-box`): the step the recalibration takes; with
+held inside the design's range (`--step-box`), and the strength in its range
+(`--strength-range`, effect_strengths.py): the step the recalibration takes; with
 loop.choice "in_box" the eligible candidate whose fit held there is closest is chosen.
 
 A round's runs that left an observable the variety measured unmeasured (round_runs'
@@ -21,6 +22,7 @@ import json
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
+from effect_strengths import range_option, strength_ranges  # noqa: E402
 from provenance import Job, atomic_output, write_json  # noqa: E402
 
 
@@ -83,6 +85,17 @@ else:
             cmd += ["--base-refit", "surfaces", "--box", p.box]
     if p.step_box == "design" and (has_runs or root["calibration_sensitivity"] == "surfaces"):
         cmd += ["--step-box", p.box]
+        # Each candidate's strength held where the engine and its limit allow, counted from the
+        # strength the runs were made at (a round's: the effect already on).
+        with open(sensitivity) as f:
+            names = sorted({r[0] for r in list(csv.reader(f))[1:]}
+                           - {"base", "static_friction", "rolling_friction"})
+        for name, bounds in strength_ranges(p.engine, names, p.limits, snakemake.rule).items():
+            option = range_option(name, bounds)
+            if option:
+                cmd += ["--strength-range", option]
+                if "previous" in i.keys() and name == added["effect"]:
+                    cmd += ["--strength", f"{name}={added['theta']!r}"]
         # The loop's choice of effect (a round's discrepancy keeps round 1's effect).
         if getattr(p, "choice", "unbounded") == "in_box":
             cmd += ["--choose", "in-box"]

@@ -18,43 +18,24 @@ With loop.step_box "design" (the default), `repose discrepancy --step-box` has r
 step with mu_s, mu_r after it held inside the design's range, and that step is taken: the
 sensitivities to mu_s, mu_r are gradients of surfaces fitted over the design runs, so a step
 beyond them is taken on extrapolated surfaces, and the next round's gradients there mean
-nothing (the power study's p8, docs/loop-evidence.md). The bounds it met are recorded under
-`held`.
+nothing (the power study's p8, docs/loop-evidence.md). That fit also held the strength in its
+range (effect_strengths.py: what the engine accepts, within the candidate's `limit`), so mu_s,
+mu_r are fitted for the strength the model gets. The bounds it met are recorded under `held`.
 
-A value outside what the engine accepts (`repose effects`) is clamped to its bound, just inside
-an exclusive one, and so is a strength beyond the candidate's `limit` (loop.candidates): the
-step is linear, and a Gauss-Newton step can overshoot to strengths that are neither plausible
-nor affordable (size_std near the engine's 1/3 truncates kernels to a sliver of their size, and
-the smallest kernel sets the time step). Every clamp is recorded."""
+An unbounded step (loop.step_box "none") has a value outside what the engine accepts clamped
+to its bound, just inside an exclusive one, and so a strength beyond the candidate's `limit`
+(loop.candidates): the step is linear, and a Gauss-Newton step can overshoot to strengths that
+are neither plausible nor affordable (size_std near the engine's 1/3 truncates kernels to a
+sliver of their size, and the smallest kernel sets the time step). Every clamp is recorded."""
 import csv
 import json
-import subprocess
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
 from loop_points import LOOP_FIELDS, after_points  # noqa: E402
+from effect_strengths import strength_ranges  # noqa: E402
 from provenance import Job, atomic_output, write_json  # noqa: E402
 from recalibration_chain import anchors, runs_chi_square  # noqa: E402
-
-
-
-def theta_bounds(engine, name):
-    """(lower, upper) that `repose prepare --effect name=theta` accepts, exclusive bounds moved
-    just inside; None where unbounded."""
-    listed = json.loads(subprocess.run([engine, "effects"], check=True, capture_output=True,
-                                       text=True).stdout)
-    e = next((e for e in listed if e["name"] == name), None)
-    if e is None:
-        sys.exit(f"recalibrate: the engine knows no effect '{name}' (repose effects)")
-
-    def inside(bound, inclusive, direction):
-        if bound is None or inclusive:
-            return bound
-        return bound + direction * 1e-6 * max(1.0, abs(bound))
-
-    return inside(e["lower"], e["lower_inclusive"], +1), inside(e["upper"], e["upper_inclusive"], -1)
-
-
 
 
 def load(path):
@@ -138,9 +119,13 @@ elif rec["stopped"] is None:
     box = step.get("box")
     for q in step["parameters"]:
         if q.get("at_bound"):
-            c = ["static_friction", "rolling_friction"].index(q["parameter"])
+            if q["parameter"] in ("static_friction", "rolling_friction"):
+                c = ["static_friction", "rolling_friction"].index(q["parameter"])
+                value = box[2 * c + (q["at_bound"] == "upper")]
+            else:  # the strength, held in its range (--strength-range)
+                value = step["strength_range"][q["at_bound"]]
             rec["held"].append({"parameter": q["parameter"], "bound": q["at_bound"],
-                                "value": box[2 * c + (q["at_bound"] == "upper")],
+                                "value": value,
                                 "unbounded_change": next(
                                     u["change"] for u in cand["augmented"]["parameters"]
                                     if u["parameter"] == q["parameter"])})
@@ -151,11 +136,7 @@ elif rec["stopped"] is None:
 if rec["stopped"] is None:
     if name == "rolling_model_epsd":
         theta = 1.0 if theta >= 0.5 else 0.0  # a switch: on or off
-    lo, hi = theta_bounds(p.engine, name)
-    if name in p.limits:
-        limit = float(p.limits[name])
-        lo = -limit if lo is None else max(lo, -limit)
-        hi = limit if hi is None else min(hi, limit)
+    lo, hi = strength_ranges(p.engine, [name], p.limits, "recalibrate")[name]
     for label, value, bound, clamp in (("static_friction", x1, 0.0, max),
                                        ("rolling_friction", x2, 0.0, max),
                                        (name, theta, lo, max), (name, theta, hi, min)):
