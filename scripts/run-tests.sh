@@ -2,7 +2,8 @@
 # Runs every test: installs missing Debian packages, builds, runs the Catch2 unit tests via CTest,
 # then the workflow tests (tests/workflow: config rejection, the smoke pipeline end to end,
 # engine-rebuild tracking, the report in headless Chromium, the audit, rule synthetic_proof on
-# made-up summaries, the loop's rounds on made-up discrepancies, the report's caution at the
+# made-up summaries, the loop's rounds on made-up discrepancies, its discrepancy rules on a
+# power-study draw's real inputs, the report's caution at the
 # design box's edge). The loop test on synthetic data,
 # tests/workflow/test_loop.sh, is run on its own (docs/discrepancy.md).
 set -euo pipefail
