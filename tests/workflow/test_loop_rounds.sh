@@ -128,6 +128,8 @@ elif scenario == "unmeasured":
           "not clamped", {"held": r1["held"], "clamped": r1["clamped"], "added": r1["added"]})
     nj = s["rounds"][0].get("not_judged") or {}
     check(s["rounds"][0]["kept"] is False and s["rounds"][0]["chi_square_of_runs"] is None
+          and "held_out_rms_normalised_error" not in s["rounds"][0]
+          and "held_out_rms_normalised_error" in s["rounds"][1]
           and [u["run_id"] for u in nj.get("unmeasured", [])] == ["acrylic_box-after1-x-2"]
           and "flat bed" in nj.get("why", ""),
           "loop rounds: a round whose runs left a measured observable unmeasured is not judged, "

@@ -141,7 +141,9 @@ for r, table in zip(recalibrations, round_tables + [None]):
              "chi_square_of_runs": nan_to_none(chi2[k]) if table is not None else None,
              "not_judged": not_judged[k] if table is not None else None,
              "kept": table is not None and chain[k - 1][1]}
-    if table is not None and r["added"]:
+    # A round not judged has no held-out error either: over the cells measured it would not be
+    # the error of the same observables as the others'.
+    if table is not None and r["added"] and not not_judged[k]:
         entry["held_out_rms_normalised_error"] = nan_to_none(rms("after", "held-out",
                                                                  error_rows(table)))
     summary["rounds"].append(entry)
