@@ -31,7 +31,7 @@ constexpr const char* kUsage =
                           [--fitted K] [--base-refit linear|surfaces --box a1,b1,a2,b2]
                           [--step-box a1,b1,a2,b2] [--choose unbounded|in-box]
                           [--strength-range NAME=LO,HI]... [--strength NAME=THETA]...
-                          [--null-draws 4000]
+                          [--switch NAME]... [--null-draws 4000]
 
 Residual (measured mean - verification mean) on every observable both files have, with its
 noise; chi^2 against noise; with --sensitivity (common-seed finite differences: rows
@@ -55,7 +55,9 @@ in the box (augmented_in_box), for a recalibration step that stays where the sur
 fitted. --strength-range NAME=LO,HI (with --step-box; LO or HI may be left empty, unbounded):
 candidate NAME's step in the box also holds its strength theta within [LO, HI], what the engine
 accepts and is plausible, rather than leave it to be clamped after mu_s, mu_r were fitted for
-it; --strength NAME=THETA: the strength the verification runs were made at (default 0).
+it; --strength NAME=THETA: the strength the verification runs were made at (default 0);
+--switch NAME (with a --strength-range NAME=LO,HI, both given): NAME is off at LO and on at HI,
+nothing between, and its step in the box sets it on (at HI) rather than fit a fraction.
 --choose in-box (needs --step-box): of the eligible candidates the one whose fit held
 in the box is closest is chosen; the default, unbounded, takes the lowest AIC of the unbounded
 fits. --null-draws N: the refit's p-values (the gate's and each
@@ -91,8 +93,8 @@ FactorBox parse_box(const std::string& text, const std::string& option) {
   return {{v[0], v[2]}, {v[1], v[3]}};
 }
 
-// --strength-range NAME=LO,HI and --strength NAME=THETA, for candidates the sensitivities have
-// (scored or not: a round's table may hold one whose probes fell short).
+// --strength-range NAME=LO,HI, --strength NAME=THETA and --switch NAME, for candidates the
+// sensitivities have (scored or not: a round's table may hold one whose probes fell short).
 std::vector<StrengthRange> parse_strength_ranges(const repose::app::Options& opts,
                                                  const std::optional<SensitivitySplit>& split) {
   const auto known = [&](const std::string& name) {
@@ -136,6 +138,24 @@ std::vector<StrengthRange> parse_strength_ranges(const repose::app::Options& opt
       throw repose::InputError(
           "command line", "--strength",
           fmt::format("'{}': the runs' strength {} lies outside its range", name, it->from));
+  }
+  for (const auto& name : opts.all("switch")) {
+    auto it = std::find_if(ranges.begin(), ranges.end(),
+                           [&](const StrengthRange& r) { return r.parameter == name; });
+    if (it == ranges.end())
+      throw repose::InputError("command line", "--switch",
+                               "'" + name + "' has no --strength-range: its off and on values");
+    if (!std::isfinite(it->lower) || !std::isfinite(it->upper))
+      throw repose::InputError("command line", "--switch",
+                               "'" + name + "': a switch's --strength-range needs both LO and HI");
+    if (it->is_switch)
+      throw repose::InputError("command line", "--switch", "'" + name + "' given twice");
+    if (it->from != it->lower && it->from != it->upper)
+      throw repose::InputError(
+          "command line", "--switch",
+          fmt::format("'{}': the runs' strength {} is neither off ({}) nor on ({})", name, it->from,
+                      it->lower, it->upper));
+    it->is_switch = true;
   }
   return ranges;
 }
@@ -229,7 +249,7 @@ int run_discrepancy(const std::vector<std::string>& args) {
       args,
       {"measured", "verification", "sensitivity", "root", "fit-sensitivity", "alpha", "calibrated",
        "fitted", "base-refit", "box", "step-box", "choose", "null-draws", "out"},
-      {"fit", "strength-range", "strength"});
+      {"fit", "strength-range", "strength", "switch"});
   if (opts.help()) {
     fmt::print("{}", kUsage);
     return 0;
@@ -321,7 +341,8 @@ int run_discrepancy(const std::vector<std::string>& args) {
     throw repose::InputError(sens_path.value_or("command line"), "parameter",
                              "--step-box needs sensitivities to both static_friction and "
                              "rolling_friction");
-  if (!step_box && (!opts.all("strength-range").empty() || !opts.all("strength").empty()))
+  if (!step_box && (!opts.all("strength-range").empty() || !opts.all("strength").empty() ||
+                    !opts.all("switch").empty()))
     throw repose::InputError("command line", "--strength-range",
                              "only with --step-box: it bounds the step held in the box");
   if (step_box) step_box->strengths = parse_strength_ranges(opts, split);
@@ -349,6 +370,7 @@ int run_discrepancy(const std::vector<std::string>& args) {
       {"choose", options.choose_in_box ? "in-box" : "unbounded"},
       {"strength_ranges", opts.all("strength-range")},
       {"strengths", opts.all("strength")},
+      {"switches", opts.all("switch")},
       {"null_draws", null_options.draws},
       {"null_seed", null_options.seed}};
   doc["engine_version"] = repose::engine_version();

@@ -188,8 +188,12 @@ DiscrepancyReport analyse(ResidualSet residuals, std::optional<SensitivitySplit>
       for (int c = 0; c < 2; ++c)
         hold(c, report.sensitivities->calibration[c].delta, about[c], step_box->box.lower[c],
              step_box->box.upper[c]);
-      if (const auto* range = step_box->strength_of(candidates[k].name))
-        hold(2, deltas[k], range->from, range->lower, range->upper);
+      if (const auto* range = step_box->strength_of(candidates[k].name)) {
+        if (range->is_switch)
+          lower[2] = upper[2] = (range->upper - range->from) / deltas[k];  // on, not a fraction
+        else
+          hold(2, deltas[k], range->from, range->lower, range->upper);
+      }
       report.steps_in_box.push_back(bounded_least_squares(r, weights, design, lower, upper));
     }
     report.step_box = std::move(step_box);
@@ -299,17 +303,20 @@ json to_json(const DiscrepancyReport& report) {
       if (report.step_box && report.steps_in_box[k]) {
         const BoundedFit& b = *report.steps_in_box[k];
         json in_box = fit_json(b.fit, columns, set);
+        const auto* range = report.step_box->strength_of(s.parameter);
         for (std::size_t p = 0; p < b.active.size(); ++p)
           in_box["parameters"][p]["at_bound"] = b.active[p] == Bound::free    ? json(nullptr)
                                                 : b.active[p] == Bound::lower ? json("lower")
                                                                               : json("upper");
+        // A switch is set on, not held at a bound that the fit pushed against.
+        if (range && range->is_switch) in_box["parameters"][2]["at_bound"] = nullptr;
         const auto& box = report.step_box->box;
         in_box["box"] = {box.lower[0], box.upper[0], box.lower[1], box.upper[1]};
-        const auto* range = report.step_box->strength_of(s.parameter);
         const auto bound = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
         in_box["strength_range"] = range ? json{{"lower", bound(range->lower)},
                                                 {"upper", bound(range->upper)},
-                                                {"from", range->from}}
+                                                {"from", range->from},
+                                                {"switch", range->is_switch}}
                                          : json(nullptr);
         entry["augmented_in_box"] = in_box;
       }

@@ -356,7 +356,8 @@ TEST_CASE("repose discrepancy --strength-range holds the step's strength and ref
   const json& held = c["augmented_in_box"];
   CHECK(held["parameters"][2]["change"].get<double>() == Approx(200.0).epsilon(1e-12));
   CHECK(held["parameters"][2]["at_bound"] == "upper");
-  CHECK(held["strength_range"] == json{{"lower", 0.0}, {"upper", 200.0}, {"from", 0.0}});
+  CHECK(held["strength_range"] ==
+        json{{"lower", 0.0}, {"upper", 200.0}, {"from", 0.0}, {"switch", false}});
   double a11 = 0, a12 = 0, a22 = 0, b1 = 0, b2 = 0;
   for (std::size_t i = 0; i < d["residuals"].size(); ++i) {
     const double wi = 1.0 / std::pow(d["residuals"][i]["se"].get<double>(), 2);
@@ -407,6 +408,79 @@ TEST_CASE("repose discrepancy --strength-range holds the step's strength and ref
     CHECK(refused.err.find("field '" + field + "'") != std::string::npos);
   }
   const auto no_box = w.repose(write_known_case(w) + " --strength-range cohesion=0,200");
+  CHECK(no_box.exit_code == 2);
+  CHECK(no_box.err.find("field '--strength-range'") != std::string::npos);
+}
+
+// mu_s, mu_r in steps that fit d's residual best, weighted 1 / se^2, with the first candidate's
+// strength fixed at `strength_steps` steps of its delta: the answer a fit with theta set must give.
+namespace {
+std::pair<double, double> calibration_steps_at(const json& d, double strength_steps) {
+  double a11 = 0, a12 = 0, a22 = 0, b1 = 0, b2 = 0;
+  for (std::size_t i = 0; i < d["residuals"].size(); ++i) {
+    const double wi = 1.0 / std::pow(d["residuals"][i]["se"].get<double>(), 2);
+    const double j1 = d["calibration"][0]["change"][i], j2 = d["calibration"][1]["change"][i];
+    const double r = d["residuals"][i]["residual"].get<double>() -
+                     strength_steps * d["candidates"][0]["change"][i].get<double>();
+    a11 += wi * j1 * j1, a12 += wi * j1 * j2, a22 += wi * j2 * j2, b1 += wi * j1 * r,
+        b2 += wi * j2 * r;
+  }
+  const double det = a11 * a22 - a12 * a12;
+  return {(a22 * b1 - a12 * b2) / det, (a11 * b2 - a12 * b1) / det};
+}
+}  // namespace
+
+TEST_CASE("repose discrepancy --switch sets the effect on and refits mu_s, mu_r for it",
+          "[discrepancy][cli]") {
+  cli::Workdir w("switch");
+  // A box so wide that mu_s, mu_r meet no bound: the answer is then a plain least squares.
+  const std::string cmd =
+      write_known_case(w) + flat_fits(w) + " --root 0.3,0.05 --step-box " + "-5,5,-5,5";
+  // Cohesion read as a switch, off at 0 and on at 1000 J/m^3 (10 steps): the exact fit wants
+  // 300, a fraction 0.3 of the way, which a fit of theta in [0, 1000] would find and rounding
+  // would turn off. Set on, the strength is 1000 and mu_s, mu_r are those that fit best with it.
+  const auto run = w.repose(cmd + " --strength-range cohesion=0,1000 --switch cohesion");
+  INFO(run.err);
+  REQUIRE(run.exit_code == 0);
+  const json d = json::parse(w.read("d.json"));
+  const json& on = d["candidates"][0]["augmented_in_box"];
+  CHECK(on["parameters"][2]["change"].get<double>() == Approx(1000.0).epsilon(1e-12));
+  CHECK(on["parameters"][2]["at_bound"].is_null());
+  CHECK(on["strength_range"] ==
+        json{{"lower", 0.0}, {"upper", 1000.0}, {"from", 0.0}, {"switch", true}});
+  CHECK(on["parameter_count"] == 2);
+  CHECK(on["parameters"][0]["at_bound"].is_null());
+  CHECK(on["parameters"][1]["at_bound"].is_null());
+  const auto [steps_static, steps_rolling] = calibration_steps_at(d, 10.0);
+  CHECK(on["parameters"][0]["steps"].get<double>() == Approx(steps_static).epsilon(1e-9));
+  CHECK(on["parameters"][1]["steps"].get<double>() == Approx(steps_rolling).epsilon(1e-9));
+  CHECK(d["inputs"]["switches"] == json::array({"cohesion"}));
+  // The unbounded fit still reports the fraction it would take.
+  CHECK(d["candidates"][0]["augmented"]["parameters"][2]["change"].get<double>() ==
+        Approx(300.0).epsilon(1e-9));
+
+  // From runs made with the switch on (a later round), it stays on: no change of strength, and
+  // mu_s, mu_r refitted on the residual as it is.
+  REQUIRE(w.repose(cmd + " --strength-range cohesion=0,1000 --strength cohesion=1000 "
+                         "--switch cohesion")
+              .exit_code == 0);
+  const json later = json::parse(w.read("d.json"));
+  const json& stays = later["candidates"][0]["augmented_in_box"];
+  CHECK(stays["parameters"][2]["change"].get<double>() == Approx(0.0).margin(1e-12));
+  const auto [static_as_is, rolling_as_is] = calibration_steps_at(later, 0.0);
+  CHECK(stays["parameters"][0]["steps"].get<double>() == Approx(static_as_is).epsilon(1e-9));
+  CHECK(stays["parameters"][1]["steps"].get<double>() == Approx(rolling_as_is).epsilon(1e-9));
+
+  for (const auto& bad : std::vector<std::string>{
+           " --switch cohesion", " --strength-range cohesion=0, --switch cohesion",
+           " --strength-range cohesion=0,1000 --strength cohesion=300 --switch cohesion",
+           " --strength-range cohesion=0,1000 --switch cohesion --switch cohesion"}) {
+    const auto refused = w.repose(cmd + bad);
+    INFO(bad);
+    CHECK(refused.exit_code == 2);
+    CHECK(refused.err.find("field '--switch'") != std::string::npos);
+  }
+  const auto no_box = w.repose(write_known_case(w) + " --switch cohesion");
   CHECK(no_box.exit_code == 2);
   CHECK(no_box.err.find("field '--strength-range'") != std::string::npos);
 }

@@ -35,11 +35,16 @@ struct Relinearisation {
 // `from` the strength the verification runs were made at. Why: a strength beyond what the engine
 // accepts, or beyond the candidate's plausible limit, cannot be run; clamping it after the fit
 // leaves mu_s, mu_r fitted for a strength the model never gets.
+// A switch (`is_switch`, e.g. a rolling model: theta is `lower`, off, or `upper`, on, nothing
+// between) has its step hold theta at `upper`: the effect on, wherever the runs were. Why not fit
+// theta in [lower, upper] and round it: mu_s, mu_r would be fitted for a model between the two,
+// which does not exist.
 struct StrengthRange {
   std::string parameter;
   double lower = -std::numeric_limits<double>::infinity();
   double upper = std::numeric_limits<double>::infinity();
   double from = 0;
+  bool is_switch = false;
 };
 
 // Where a recalibration step may take mu_s, mu_r (bounded_least_squares.hpp): `from` is the
