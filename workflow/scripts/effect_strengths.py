@@ -2,17 +2,34 @@
 accepts (`repose effects`), an exclusive bound moved just inside, and within the candidate's
 optional limit |theta| <= L (loop.candidates; config STRENGTH_LIMITS). A step held in the design
 box keeps its strength in this range (`repose discrepancy --strength-range`), and the
-recalibration clamps to it what an unbounded step leaves outside."""
+recalibration clamps to it what an unbounded step leaves outside.
+
+A switch (`"switch": true` in `repose effects`, a rolling model) is off at its lower end and on
+at its upper, nothing between: its step in the box sets it on (`--switch`), and an unbounded
+step is rounded to the nearer end."""
+import functools
 import json
 import subprocess
 import sys
 
 
+@functools.lru_cache(maxsize=None)
+def engine_effects(engine):
+    """{name: entry of `repose effects`}."""
+    return {e["name"]: e for e in json.loads(subprocess.run(
+        [engine, "effects"], check=True, capture_output=True, text=True).stdout)}
+
+
+def switches(engine, names):
+    """The names among ``names`` that the engine lists as switches."""
+    listed = engine_effects(engine)
+    return {name for name in names if listed.get(name, {}).get("switch", False)}
+
+
 def strength_ranges(engine, names, limits, rule):
     """{name: (lower, upper)} for every name, None where a side is unbounded; stops the job,
     naming ``rule``, for an effect the engine does not know."""
-    listed = {e["name"]: e for e in json.loads(subprocess.run(
-        [engine, "effects"], check=True, capture_output=True, text=True).stdout)}
+    listed = engine_effects(engine)
 
     def inside(bound, inclusive, direction):
         if bound is None or inclusive:

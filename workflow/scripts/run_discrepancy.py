@@ -11,7 +11,8 @@ mu_s, mu_r and theta were fitted to these measured data, so its chi^2 as it stan
 
 With loop.step_box "design", every augmented fit is also made with mu_s, mu_r after its step
 held inside the design's range (`--step-box`), and the strength in its range
-(`--strength-range`, effect_strengths.py): the step the recalibration takes; with
+(`--strength-range`, effect_strengths.py; a switch set on, `--switch`): the step the
+recalibration takes; with
 loop.choice "in_box" the eligible candidate whose fit held there is closest is chosen.
 
 A round's runs that left an observable the variety measured unmeasured (round_runs'
@@ -22,7 +23,7 @@ import json
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from effect_strengths import range_option, strength_ranges  # noqa: E402
+from effect_strengths import range_option, strength_ranges, switches  # noqa: E402
 from provenance import Job, atomic_output, write_json  # noqa: E402
 
 
@@ -96,6 +97,8 @@ else:
                 cmd += ["--strength-range", option]
                 if "previous" in i.keys() and name == added["effect"]:
                     cmd += ["--strength", f"{name}={added['theta']!r}"]
+                if name in switches(p.engine, [name]):
+                    cmd += ["--switch", name]
         # The loop's choice of effect (a round's discrepancy keeps round 1's effect).
         if getattr(p, "choice", "unbounded") == "in_box":
             cmd += ["--choose", "in-box"]

@@ -33,7 +33,7 @@ import sys
 
 sys.path.insert(0, snakemake.scriptdir)
 from loop_points import LOOP_FIELDS, after_points  # noqa: E402
-from effect_strengths import strength_ranges  # noqa: E402
+from effect_strengths import strength_ranges, switches  # noqa: E402
 from provenance import Job, atomic_output, write_json  # noqa: E402
 from recalibration_chain import anchors, runs_chi_square  # noqa: E402
 
@@ -107,7 +107,7 @@ if rec["damped"]:
     name, here, there = start["effect"], start, point_of(k - 1)
     x1, x2 = (here["x1"] + there["x1"]) / 2, (here["x2"] + there["x2"]) / 2
     # A switch is not halved: it stays as round k - 1 had it, and mu_s, mu_r go halfway.
-    theta = there["theta"] if name == "rolling_model_epsd" else (here["theta"] + there["theta"]) / 2
+    theta = there["theta"] if switches(p.engine, [name]) else (here["theta"] + there["theta"]) / 2
     se = previous["added"]
     change = {"static_friction": {"change_se": se["static_friction_se"]},
               "rolling_friction": {"change_se": se["rolling_friction_se"]},
@@ -134,9 +134,9 @@ elif rec["stopped"] is None:
     x2 = start["x2"] + change["rolling_friction"]["change"]
     theta = start["theta"] + change[name]["change"]
 if rec["stopped"] is None:
-    if name == "rolling_model_epsd":
-        theta = 1.0 if theta >= 0.5 else 0.0  # a switch: on or off
     lo, hi = strength_ranges(p.engine, [name], p.limits, "recalibrate")[name]
+    if switches(p.engine, [name]):  # on or off; a step held in the box has set it already
+        theta = hi if theta >= (lo + hi) / 2 else lo
     for label, value, bound, clamp in (("static_friction", x1, 0.0, max),
                                        ("rolling_friction", x2, 0.0, max),
                                        (name, theta, lo, max), (name, theta, hi, min)):
