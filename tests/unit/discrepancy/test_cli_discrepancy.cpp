@@ -339,6 +339,24 @@ TEST_CASE("repose discrepancy --step-box holds the step's mu_s, mu_r inside the 
   }
 }
 
+// mu_s, mu_r in steps that fit d's residual best, weighted 1 / se^2, with the first candidate's
+// strength fixed at `strength_steps` steps of its delta: the answer a fit with theta set must give.
+namespace {
+std::pair<double, double> calibration_steps_at(const json& d, double strength_steps) {
+  double a11 = 0, a12 = 0, a22 = 0, b1 = 0, b2 = 0;
+  for (std::size_t i = 0; i < d["residuals"].size(); ++i) {
+    const double wi = 1.0 / std::pow(d["residuals"][i]["se"].get<double>(), 2);
+    const double j1 = d["calibration"][0]["change"][i], j2 = d["calibration"][1]["change"][i];
+    const double r = d["residuals"][i]["residual"].get<double>() -
+                     strength_steps * d["candidates"][0]["change"][i].get<double>();
+    a11 += wi * j1 * j1, a12 += wi * j1 * j2, a22 += wi * j2 * j2, b1 += wi * j1 * r,
+        b2 += wi * j2 * r;
+  }
+  const double det = a11 * a22 - a12 * a12;
+  return {(a22 * b1 - a12 * b2) / det, (a11 * b2 - a12 * b1) / det};
+}
+}  // namespace
+
 TEST_CASE("repose discrepancy --strength-range holds the step's strength and refits mu_s, mu_r",
           "[discrepancy][cli]") {
   cli::Workdir w("strength_range");
@@ -358,18 +376,7 @@ TEST_CASE("repose discrepancy --strength-range holds the step's strength and ref
   CHECK(held["parameters"][2]["at_bound"] == "upper");
   CHECK(held["strength_range"] ==
         json{{"lower", 0.0}, {"upper", 200.0}, {"from", 0.0}, {"switch", false}});
-  double a11 = 0, a12 = 0, a22 = 0, b1 = 0, b2 = 0;
-  for (std::size_t i = 0; i < d["residuals"].size(); ++i) {
-    const double wi = 1.0 / std::pow(d["residuals"][i]["se"].get<double>(), 2);
-    const double j1 = d["calibration"][0]["change"][i], j2 = d["calibration"][1]["change"][i];
-    const double r =
-        d["residuals"][i]["residual"].get<double>() - 2.0 * c["change"][i].get<double>();
-    a11 += wi * j1 * j1, a12 += wi * j1 * j2, a22 += wi * j2 * j2, b1 += wi * j1 * r,
-        b2 += wi * j2 * r;
-  }
-  const double det = a11 * a22 - a12 * a12;
-  const double steps_static = (a22 * b1 - a12 * b2) / det;
-  const double steps_rolling = (a11 * b2 - a12 * b1) / det;
+  const auto [steps_static, steps_rolling] = calibration_steps_at(d, 2.0);
   CHECK(held["parameters"][0]["steps"].get<double>() == Approx(steps_static).epsilon(1e-9));
   CHECK(held["parameters"][1]["steps"].get<double>() == Approx(steps_rolling).epsilon(1e-9));
   CHECK(held["parameters"][0]["at_bound"].is_null());
@@ -411,24 +418,6 @@ TEST_CASE("repose discrepancy --strength-range holds the step's strength and ref
   CHECK(no_box.exit_code == 2);
   CHECK(no_box.err.find("field '--strength-range'") != std::string::npos);
 }
-
-// mu_s, mu_r in steps that fit d's residual best, weighted 1 / se^2, with the first candidate's
-// strength fixed at `strength_steps` steps of its delta: the answer a fit with theta set must give.
-namespace {
-std::pair<double, double> calibration_steps_at(const json& d, double strength_steps) {
-  double a11 = 0, a12 = 0, a22 = 0, b1 = 0, b2 = 0;
-  for (std::size_t i = 0; i < d["residuals"].size(); ++i) {
-    const double wi = 1.0 / std::pow(d["residuals"][i]["se"].get<double>(), 2);
-    const double j1 = d["calibration"][0]["change"][i], j2 = d["calibration"][1]["change"][i];
-    const double r = d["residuals"][i]["residual"].get<double>() -
-                     strength_steps * d["candidates"][0]["change"][i].get<double>();
-    a11 += wi * j1 * j1, a12 += wi * j1 * j2, a22 += wi * j2 * j2, b1 += wi * j1 * r,
-        b2 += wi * j2 * r;
-  }
-  const double det = a11 * a22 - a12 * a12;
-  return {(a22 * b1 - a12 * b2) / det, (a11 * b2 - a12 * b1) / det};
-}
-}  // namespace
 
 TEST_CASE("repose discrepancy --switch sets the effect on and refits mu_s, mu_r for it",
           "[discrepancy][cli]") {
