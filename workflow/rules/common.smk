@@ -292,6 +292,36 @@ def point(wildcards):
     raise WorkflowError(f"no {wildcards.stage} run {wildcards.run_id}")
 
 
+# A run of a stage that a checkpoint lays out (verify, loop, after) is looked up in that
+# checkpoint's output. When a resume remakes the checkpoint, Snakemake 7.21 may already have
+# planned runs from its old output, and a param that then reads it stops the whole workflow
+# ("Rule parameter depends on checkpoint ..."). So the rules of a run take its container from
+# its id, which every such id starts with, and wait for the checkpoint (ancient: remaking it
+# re-runs no run whose point it leaves as it was); a run the remade checkpoint no longer has is
+# then dropped before it is prepared (tests/workflow/test_loop_stale_round.sh).
+def run_container(wildcards):
+    if wildcards.stage in ("runs", "synthetic"):
+        return point(wildcards)["container"]
+    for c in sorted(CONTAINERS, key=len, reverse=True):
+        if wildcards.run_id.startswith(f"{c}-"):
+            return c
+    raise WorkflowError(f"{wildcards.stage} run {wildcards.run_id}: its id names none of the "
+                        f"containers {', '.join(CONTAINERS)}")
+
+
+def run_checkpoint(wildcards):
+    """The output of the checkpoint that lays out a run, as Snakemake names the checkpoint by it
+    (its first output); none for a design or synthetic run."""
+    if wildcards.stage == "verify":
+        return ancient(f"{R}/roots.json")
+    if wildcards.stage == "loop":
+        return ancient(f"{R}/loop/root.json")
+    if wildcards.stage == "after":
+        from loop_points import after_round
+        return ancient(f"{R}/loop/round{after_round(wildcards.run_id)}/recalibration.json")
+    return []
+
+
 def run_files(stage, name, points):
     return [f"{R}/{stage}/{p['run_id']}/{name}" for p in points]
 

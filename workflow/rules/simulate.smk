@@ -5,7 +5,7 @@
 
 def prepare_sets(wildcards):
     sets = config["prepare"]["set"]
-    return sets.get("all", []) + sets.get(point(wildcards)["container"], [])
+    return sets.get("all", []) + sets.get(run_container(wildcards), [])
 
 
 rule prepare:
@@ -16,10 +16,11 @@ rule prepare:
         check=f"{R}/checks/variety.txt",
         variety=VARIETY_FILES,
         materials=config["materials"],
-        container_config=lambda wc: container_file(point(wc)["container"]),
+        container_config=lambda wc: container_file(run_container(wc)),
         # Time step, stiffness scale, rolling model: a change there must re-run the simulations.
         engine_defaults=ENGINE_DEFAULTS,
         engine=ancient(ENGINE),
+        checkpoint=run_checkpoint,
     output:
         run=f"{R}/{{stage}}/{{run_id}}/run.json",
         run_m=m(f"{R}/{{stage}}/{{run_id}}/run.json"),
@@ -68,7 +69,7 @@ rule simulate:
 rule measure:
     input:
         result=f"{R}/{{stage}}/{{run_id}}/result.h5",
-        container_config=lambda wc: container_file(point(wc)["container"]),
+        container_config=lambda wc: container_file(run_container(wc)),
         engine=ancient(ENGINE),
     output:
         measurement=f"{R}/{{stage}}/{{run_id}}/measurement.json",

@@ -133,8 +133,15 @@ class Job:
     manifest is a workflow bug and stops the job.
     """
 
-    def __init__(self, smk):
+    def __init__(self, smk, order_only=()):
+        """``order_only``: names of inputs that only order the job after another (prepare's
+        checkpoint, rules/common.smk) and are not read; they are not recorded as inputs, so
+        that remaking them leaves the audit's verdict on this job's artefacts as Snakemake's."""
         self.smk = smk
+        self.order_only = set()
+        for name in order_only:
+            files = getattr(smk.input, name, [])
+            self.order_only.update([files] if isinstance(files, str) else [str(f) for f in files])
         self.start = utc_now()
         self.t0 = time.monotonic()
         self.log = Log(smk.log[0])
@@ -165,7 +172,7 @@ class Job:
         # that change only other code: its binary is recorded under "engine" (sha256 and the
         # hashes), not as an input the audit would then call stale.
         tracks_hash = "engine_simulation_sha256" in params or "engine_measurement_sha256" in params
-        seen = {engine} if engine and tracks_hash else set()
+        seen = ({engine} if engine and tracks_hash else set()) | self.order_only
         inputs = []
         for p in [str(p) for p in smk.input] + self.extra_inputs:
             if p in seen or p.endswith(MANIFEST_SUFFIX):
