@@ -4,7 +4,7 @@ import sys
 sys.path.insert(0, snakemake.scriptdir)
 from provenance import Job  # noqa: E402
 
-job = Job(snakemake, order_only=["checkpoint"])
+job = Job(snakemake)
 p, i = snakemake.params, snakemake.input
 cmd = [p.engine, "prepare", "--variety", p.variety_dir, "--container", i.container_config,
        "--materials", i.materials, "--engine", i.engine_defaults,

@@ -125,6 +125,14 @@ def _plain(obj):
     return str(obj)
 
 
+# Inputs of these names only order a job after another and are not read (prepare's checkpoint,
+# rules/common.smk): they are not recorded as inputs, so remaking them, which re-runs nothing,
+# does not make the audit call the job's artefacts stale either. A convention rather than an
+# argument: a rule's script is a rerun trigger by its mtime, and prepare_run.py edited would
+# re-run every simulation.
+ORDER_ONLY_INPUTS = ("checkpoint",)
+
+
 class Job:
     """One rule's run: call ``finish()`` after every artefact is written to write their manifests.
 
@@ -133,13 +141,10 @@ class Job:
     manifest is a workflow bug and stops the job.
     """
 
-    def __init__(self, smk, order_only=()):
-        """``order_only``: names of inputs that only order the job after another (prepare's
-        checkpoint, rules/common.smk) and are not read; they are not recorded as inputs, so
-        that remaking them leaves the audit's verdict on this job's artefacts as Snakemake's."""
+    def __init__(self, smk):
         self.smk = smk
         self.order_only = set()
-        for name in order_only:
+        for name in ORDER_ONLY_INPUTS:
             files = getattr(smk.input, name, [])
             self.order_only.update([files] if isinstance(files, str) else [str(f) for f in files])
         self.start = utc_now()
