@@ -289,7 +289,11 @@ def point(wildcards):
     for p in points:
         if p["run_id"] == wildcards.run_id:
             return p
-    raise WorkflowError(f"no {wildcards.stage} run {wildcards.run_id}")
+    # Reached when Snakemake planned the run from a checkpoint's table that was remade since
+    # (docs/workflow.md, "A stale round's runs"): the table is right, the plan is old.
+    raise WorkflowError(f"no {wildcards.stage} run {wildcards.run_id} in the table that lays out "
+                        f"its stage now; if that table was just remade, the run was planned from "
+                        f"the old one: invoke the workflow again")
 
 
 # A run of a stage that a checkpoint lays out (verify, loop, after) is looked up in that
