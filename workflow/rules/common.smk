@@ -302,7 +302,9 @@ def point(wildcards):
 # ("Rule parameter depends on checkpoint ..."). So the rules of a run take its container from
 # its id, which every such id starts with, and wait for the checkpoint (ancient: remaking it
 # re-runs no run whose point it leaves as it was); a run the remade checkpoint no longer has is
-# then dropped before it is prepared (tests/workflow/test_loop_stale_round.sh).
+# then dropped before it is prepared (tests/workflow/test_loop_stale_round.sh). Not always: on
+# a resume that remade three rounds, one old run of round 3 was still scheduled, and point()
+# stopped it (docs/workflow.md, "A stale round's runs").
 def run_container(wildcards):
     if wildcards.stage in ("runs", "synthetic"):
         return point(wildcards)["container"]
