@@ -1,18 +1,20 @@
 #!/usr/bin/env bash
 # A results folder resumed under a changed method, where round 1 of the loop is remade and so
-# moves round 2: round 2's old runs must not be prepared. Snakemake 7.21 plans them from round
+# moves rounds 2 and 3: their old runs must not be prepared. Snakemake 7.21 plans them from round
 # 2's old design.csv (its recalibrate checkpoint is not yet known to be out of date when round
 # 1's runs are planned), and before the fix it ran their prepare before remaking round 2 and
 # stopped: "Rule parameter depends on checkpoint but checkpoint output is not defined as input
 # file" (docs/workflow.md). Now a run of a loop stage waits for its checkpoint, its container
 # comes from its id, and a run the remade round no longer has is dropped unprepared.
 # Made-up discrepancies (as in test_loop_rounds.sh, which runs no simulation) and real runs of
-# the smoke scale: two rounds of 2 runs a container, then again after round 1's step changes and
-# every run's prepare settings with it (stop.max_time).
+# the smoke scale: three rounds of 2 runs a container, then again after round 1's step changes
+# and every run's prepare settings with it (stop.max_time). Three, because round 3's old runs
+# took a path of their own: Snakemake rebuilt round 3's runs.csv job from its cache, made from the
+# old table, once round 3 was remade (docs/workflow.md, "A stale round's runs").
 source "$(dirname "$0")/lib.sh"
 scratch_setup
 LOOP=$T/results/tiny/loop
-mkdir -p "$LOOP/round2" "$LOOP/round3"
+mkdir -p "$LOOP/round2" "$LOOP/round3" "$LOOP/round4"
 made_up_inputs() {  # the size_std step that round 1's discrepancy asks for
 /usr/bin/python3 - "$LOOP" "$1" <<'PY'
 import json, sys
@@ -21,7 +23,8 @@ loop, step = sys.argv[1], float(sys.argv[2])
 
 def discrepancy(chi2):
     """A decision for size_std with its fitted step; round 1 takes it, round 2 (its runs judged
-    worse, chi^2 9 against 5) goes half as far from the root."""
+    worse, chi^2 9 against 5) goes half as far from the root, round 3 (round 2's runs kept, 4
+    against 5) one more step from round 2."""
     fit = [("static_friction", 0.02, 0.01), ("rolling_friction", -0.01, 0.005),
            ("size_std", step, 0.1)]
     return {"inputs": {"alpha": 0.05},
@@ -37,7 +40,7 @@ json.dump({"group": 2, "x1": 0.3, "x2": 0.05, "testable": True,
            "measured_pairs": [["acrylic_box", "angle"], ["aluminium_cylinder", "angle"]]},
           open(f"{loop}/root.json", "w"))
 for name, chi2 in (("discrepancy.json", 5.0), ("round2/discrepancy.json", 9.0),
-                   ("round3/discrepancy.json", 4.0)):
+                   ("round3/discrepancy.json", 4.0), ("round4/discrepancy.json", 3.0)):
     json.dump(discrepancy(chi2), open(f"{loop}/{name}", "w"))
 with open(f"{loop}/verify.csv", "w") as f:
     f.write("container,replicate,seed,angle\n")
@@ -45,7 +48,7 @@ with open(f"{loop}/verify.csv", "w") as f:
         f.write(f"{c},1,10,23.0\n{c},2,11,24.0\n")
 PY
 }
-printf 'results: %s/results\nloop:\n  rounds: 2\n  after_replicates: 2\n' "$T" > "$T/loop.yaml"
+printf 'results: %s/results\nloop:\n  rounds: 3\n  after_replicates: 2\n' "$T" > "$T/loop.yaml"
 printf 'prepare:\n  set:\n    all: [insertions.0.batches=10, stop.max_time=5.5, output.snapshot_interval=0]\n' \
   > "$T/method.yaml"
 run_loop() {  # extra config files appended
@@ -59,26 +62,30 @@ after_ids() {  # the run ids of round $1's design
 made_up_inputs 0.02
 out=$(run_loop); rc=$?
 if [ $rc -ne 0 ] || [ ! -s "$LOOP/summary.json" ]; then
-  fail "loop stale round: two rounds run" "rc=$rc: $(grep -m3 -i 'error\|exception' <<<"$out" | tr '\n' ' ')"
+  fail "loop stale round: three rounds run" "rc=$rc: $(grep -m3 -i 'error\|exception' <<<"$out" | tr '\n' ' ')"
   finish
 fi
 old2=$(after_ids 2)
-# Round 1's step changes (size_std 0.02 -> 0.04), and so round 2's half step and its run ids.
+old3=$(after_ids 3)
+# Round 1's step changes (size_std 0.02 -> 0.04), and so round 2's half step, round 3's step
+# from it, and their run ids.
 made_up_inputs 0.04
 touch "$T/resumed"
 out=$(run_loop "$T/method.yaml"); rc=$?
 echo "$out" > "$WORK/loop_stale_round.log"  # Snakemake's account of the resume, kept
 new2=$(after_ids 2)
-# An old run of round 2 that the remade round has not: prepared again is the bug.
-stale=$(comm -23 <(echo "$old2") <(echo "$new2") | while read -r id; do
+new3=$(after_ids 3)
+# An old run of round 2 or 3 that the remade round has not: prepared again is the bug.
+stale=$(comm -23 <(printf "%s\n" "$old2" "$old3" | sort) <(printf "%s\n" "$new2" "$new3" | sort) | while read -r id; do
   [ "$T/results/tiny/logs/prepare/after/$id.log" -nt "$T/resumed" ] && echo "$id"; done)
 theta2=$(/usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["added"]["theta"])' \
   "$LOOP/round2/recalibration.json" 2>&1)
 if [ $rc -eq 0 ] && [ -s "$LOOP/summary.json" ] && [ "$LOOP/summary.json" -nt "$T/resumed" ] \
-  && [ -n "$new2" ] && [ "$old2" != "$new2" ] && [ -z "$stale" ] && [ "$theta2" = 0.02 ]; then
-  pass "loop stale round: a resume that remakes round 1 remakes round 2 and prepares none of its old runs"
+  && [ -n "$new2" ] && [ "$old2" != "$new2" ] && [ -n "$new3" ] && [ "$old3" != "$new3" ] \
+  && [ -z "$stale" ] && [ "$theta2" = 0.02 ]; then
+  pass "loop stale round: a resume that remakes round 1 remakes rounds 2 and 3 and prepares none of their old runs"
 else
-  fail "loop stale round: a resume that remakes round 1 remakes round 2 and prepares none of its old runs" \
+  fail "loop stale round: a resume that remakes round 1 remakes rounds 2 and 3 and prepares none of their old runs" \
     "rc=$rc, round 2 theta $theta2, old runs prepared again [$stale]: $(grep -m3 -i 'error\|exception' <<<"$out" | tr '\n' ' ')"
 fi
 # The checkpoint only orders prepare: a run file's manifest lists what made it, not the checkpoint.

@@ -4,11 +4,13 @@ import hashlib
 import json
 import os
 import sys
+import types
 
 import yaml
 from jsonschema import Draft7Validator
 from jsonschema.exceptions import best_match
-from snakemake.exceptions import WorkflowError
+from snakemake.exceptions import IncompleteCheckpointException, WorkflowError
+from snakemake.io import checkpoint_target
 from snakemake.utils import validate
 
 sys.path.insert(0, os.path.join(workflow.basedir, "scripts"))
@@ -229,13 +231,31 @@ def loop_fits(wildcards):
     return [f"{R}/fit/{c}.json" for c in CONTAINERS]
 
 
+# Round k's recalibrate checkpoint, read only when it is not older than what it is made from.
+# Snakemake 7.21 takes a checkpoint's output on disk as final while the checkpoint is not yet a
+# job of the DAG: a resume that remakes round 1 reads rounds 2 and 3 as they were, and a job
+# built from round 3's old table stays in Snakemake's job cache, which hands it back (old runs
+# and all) once round 3 is remade (docs/workflow.md, "A stale round's runs"). An output older
+# than one of the checkpoint's inputs is one that Snakemake will remake (an input newer than an
+# output re-runs a job), so it is reported as not yet made, and the rule asking waits for it.
+def round_output(k):
+    output = checkpoints.recalibrate.get(round=str(k)).output
+    made = os.stat(output.recalibration).st_mtime
+    sources = recalibrate_inputs(types.SimpleNamespace(round=str(k)))
+    paths = [sources["root"], *sources["discrepancies"], *sources["recalibrations"]]
+    if any(os.path.exists(p) and os.stat(p).st_mtime > made for p in paths):
+        raise IncompleteCheckpointException(checkpoints.recalibrate.rule,
+                                            checkpoint_target(output.recalibration))
+    return output
+
+
 def recalibration_file(k):
-    return checkpoints.recalibrate.get(round=str(k)).output.recalibration
+    return round_output(k).recalibration
 
 
 def after_design(k):
     """Runs of round k's recalibrated model; known once its recalibrate checkpoint has run."""
-    return read_points(checkpoints.recalibrate.get(round=str(k)).output.design)
+    return read_points(round_output(k).design)
 
 
 def after_rounds():
@@ -302,9 +322,10 @@ def point(wildcards):
 # ("Rule parameter depends on checkpoint ..."). So the rules of a run take its container from
 # its id, which every such id starts with, and wait for the checkpoint (ancient: remaking it
 # re-runs no run whose point it leaves as it was); a run the remade checkpoint no longer has is
-# then dropped before it is prepared (tests/workflow/test_loop_stale_round.sh). Not always: on
-# a resume that remade three rounds, one old run of round 3 was still scheduled, and point()
-# stopped it (docs/workflow.md, "A stale round's runs").
+# then dropped before it is prepared. And a round's table is not read while it is older than
+# what it is made from (round_output), so the rounds after a remade one are not planned from
+# their old tables (tests/workflow/test_loop_stale_round.sh; docs/workflow.md, "A stale round's
+# runs", for the case this leaves).
 def run_container(wildcards):
     if wildcards.stage in ("runs", "synthetic"):
         return point(wildcards)["container"]
