@@ -11,8 +11,9 @@
 # round, at most 2) per case. First estimated at some 520 runs and 6 h of the 2-core development
 # machine; case a took 182 runs and 6.9 h of engine time (114 min per 100 runs with CI beside
 # it), so some 550 runs and 10 h for the three. Case a has run (the loop named aspect_scale,
-# fitted theta 0.300 +/- 0.017, held-out error ratio 0.073, under schema 1: docs/loop-evidence.md); b and c are
-# to come.
+# fitted theta 0.300 +/- 0.017, held-out error ratio 0.073, under schema 1: docs/loop-evidence.md). Case b
+# named size_std (0.272 +/- 0.018 for the true 0.25) and was lost in its first round with the machine that
+# held it; b and c are to come.
 synthetic:
   cases:
     - {name: longdan5_synthetic_a, effect: aspect_scale, theta: 0.3, static_friction: 0.3, rolling_friction: 0.05, replicates: 5}
