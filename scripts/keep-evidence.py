@@ -1,0 +1,114 @@
+#!/usr/bin/python3
+"""Keeps the small, readable artefacts of one results folder (a variety or a synthetic case) in a
+folder that can be committed, so that numbers quoted from a long run can still be checked after
+the machine that held the run is gone (the development machine keeps nothing between sittings).
+
+    /usr/bin/python3 scripts/keep-evidence.py SOURCE DEST [--also FILE]... [--max-kib N]
+
+Kept: every .json, .csv, .tsv, .yaml and .md file under SOURCE, with its manifest, outside the
+run directories (a directory holding a run.json: its result.h5, state and measurement are the
+bulk; ledger.csv lists every run and the kept manifests hold the sha256 of every input, result.h5
+files included). --also adds files from elsewhere (a synthetic case's sealed answer, proof.json),
+each with its manifest, under DEST/also/. DEST/EVIDENCE.md says where it came from. DEST must not
+exist; it is written under a temporary name and renamed, so a failure leaves nothing behind.
+"""
+import argparse
+import datetime
+import os
+import platform
+import shutil
+import subprocess
+import sys
+import tempfile
+
+KEPT = (".json", ".csv", ".tsv", ".yaml", ".md")
+MANIFEST = ".manifest.json"
+
+
+def fail(message):
+    sys.exit(f"keep-evidence: {message}")
+
+
+def kept_files(source):
+    """Paths under source, relative to it, that are kept; and the run directories left out."""
+    files, runs = [], 0
+    for top, dirs, names in os.walk(source):
+        if "run.json" in names and top != source:
+            runs += 1
+            dirs[:] = []
+            continue
+        dirs.sort()
+        files += [os.path.relpath(os.path.join(top, n), source) for n in sorted(names)
+                  if n.endswith(KEPT) and not n.startswith(".")]
+    return files, runs
+
+
+def git_commit(path):
+    try:
+        out = subprocess.run(["git", "-C", path, "rev-parse", "HEAD"], capture_output=True,
+                             text=True, check=True)
+        dirty = subprocess.run(["git", "-C", path, "status", "--porcelain", "--untracked-files=no"],
+                               capture_output=True, text=True, check=True).stdout.strip()
+        return out.stdout.strip() + (" (with uncommitted changes)" if dirty else "")
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown (not a git checkout)"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("source")
+    ap.add_argument("dest")
+    ap.add_argument("--also", action="append", default=[], metavar="FILE")
+    ap.add_argument("--max-kib", type=int, default=4096,
+                    help="refuse to keep more than this (default 4096)")
+    a = ap.parse_args()
+    if not os.path.isdir(a.source):
+        fail(f"{a.source}: no such results folder")
+    if os.path.exists(a.dest):
+        fail(f"{a.dest}: exists already; evidence is kept once, remove it first to remake it")
+    for f in a.also:
+        if not os.path.isfile(f):
+            fail(f"--also {f}: no such file")
+    files, runs = kept_files(a.source)
+    if not files:
+        fail(f"{a.source}: no .json/.csv/.tsv/.yaml/.md artefact to keep")
+    pairs = [(os.path.join(a.source, f), f) for f in files]
+    for f in a.also:
+        for p in (f, f + MANIFEST) if os.path.exists(f + MANIFEST) else (f,):
+            pairs.append((p, os.path.join("also", os.path.basename(p))))
+    total = sum(os.path.getsize(p) for p, _ in pairs)
+    if total > a.max_kib * 1024:
+        fail(f"{a.source}: {total / 1024:.0f} KiB to keep, more than --max-kib {a.max_kib}")
+
+    parent = os.path.dirname(os.path.abspath(a.dest))
+    os.makedirs(parent, exist_ok=True)
+    tmp = tempfile.mkdtemp(prefix=".keep-evidence-", dir=parent)
+    try:
+        for src, rel in pairs:
+            out = os.path.join(tmp, rel)
+            os.makedirs(os.path.dirname(out), exist_ok=True)
+            shutil.copy2(src, out)
+        now = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+        with open(os.path.join(tmp, "EVIDENCE.md"), "w") as f:
+            f.write(f"# Evidence kept from {os.path.abspath(a.source)}\n\n"
+                    f"- kept {now} by scripts/keep-evidence.py, on {platform.node()} "
+                    f"({os.cpu_count()} CPUs, {platform.machine()})\n"
+                    f"- the checkout that made it: {git_commit(a.source)}\n"
+                    f"- {len(pairs)} files, {total / 1024:.0f} KiB; {runs} run directories left "
+                    f"out (their result.h5 sha256 are in the kept manifests' inputs; ledger.csv "
+                    f"lists the runs)\n")
+            if a.also:
+                f.write("- from elsewhere, under also/: "
+                        + ", ".join(os.path.abspath(x) for x in a.also) + "\n")
+            f.write("\nThe manifests describe the files as they were made; the run directories "
+                    "are not here, so `repose audit` on this folder reports them MISSING.\n")
+        os.rename(tmp, a.dest)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    print(f"keep-evidence: {a.dest}: {len(pairs)} files, {total / 1024:.0f} KiB "
+          f"({runs} run directories left out)")
+
+
+if __name__ == "__main__":
+    main()

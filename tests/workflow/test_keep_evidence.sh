@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# scripts/keep-evidence.py on a made-up results folder, in a second: it must keep the stage
+# tables and JSON with their manifests, leave out the run directories (a directory with a
+# run.json) and every binary, add --also files under also/, say where it came from, and refuse
+# a destination that exists, a missing source or too much to keep, leaving nothing behind.
+source "$(dirname "$0")/lib.sh"
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+S=$T/results/case_c
+mkdir -p "$S/loop/round1" "$S/runs/acrylic_box-s0.100-r0.010-1" "$S/loop/acrylic_box-root1-size_std-1" \
+  "$S/benchmarks/loop" "$S/report" "$T/answers"
+echo '{"outcome": "within noise"}' > "$S/loop/summary.json"
+echo '{"artefact": "summary.json"}' > "$S/loop/summary.json.manifest.json"
+printf 'run_id,seed\nx,1\n' > "$S/ledger.csv"
+printf 's\n1.0\n' > "$S/benchmarks/loop/design.tsv"
+echo '{}' > "$S/loop/round1/recalibration.json"
+: > "$S/report/index.html"; : > "$S/report/figure.png"
+for d in runs/acrylic_box-s0.100-r0.010-1 loop/acrylic_box-root1-size_std-1; do
+  echo '{}' > "$S/$d/run.json"; echo '{}' > "$S/$d/measurement.json"; : > "$S/$d/result.h5"
+done
+echo '{"effect": "none"}' > "$T/answers/case_c.json"
+echo '{"artefact": "case_c.json"}' > "$T/answers/case_c.json.manifest.json"
+KEEP="/usr/bin/python3 scripts/keep-evidence.py"
+
+out=$($KEEP "$S" "$T/kept" --also "$T/answers/case_c.json" 2>&1); rc=$?
+got=$(cd "$T/kept" 2>/dev/null && find . -type f | sort | tr '\n' ' ')
+want="./EVIDENCE.md ./also/case_c.json ./also/case_c.json.manifest.json ./benchmarks/loop/design.tsv ./ledger.csv ./loop/round1/recalibration.json ./loop/summary.json ./loop/summary.json.manifest.json "
+if [ $rc -eq 0 ] && [ "$got" = "$want" ] && grep -q "2 run directories left out" "$T/kept/EVIDENCE.md" \
+  && cmp -s "$S/loop/summary.json" "$T/kept/loop/summary.json"; then
+  pass "keep-evidence keeps the tables and manifests, not the runs or binaries"
+else
+  fail "keep-evidence keeps the tables and manifests, not the runs or binaries" "rc=$rc: $out; kept: $got"
+fi
+
+out=$($KEEP "$S" "$T/kept" 2>&1); rc=$?
+if [ $rc -ne 0 ] && grep -q "kept: exists already" <<<"$out"; then
+  pass "keep-evidence refuses a destination that exists"
+else
+  fail "keep-evidence refuses a destination that exists" "rc=$rc: $out"
+fi
+
+out=$($KEEP "$T/results/nothing" "$T/kept2" 2>&1); rc=$?
+out2=$($KEEP "$S" "$T/kept3" --max-kib 0 2>&1); rc2=$?
+left=$(find "$T" -maxdepth 1 -name '.keep-evidence-*' -o -maxdepth 1 -name 'kept[23]' | wc -l)
+if [ $rc -ne 0 ] && grep -q "results/nothing: no such results folder" <<<"$out" \
+  && [ $rc2 -ne 0 ] && grep -q "more than --max-kib 0" <<<"$out2" && [ "$left" -eq 0 ]; then
+  pass "keep-evidence names a missing source and a size over the limit, and leaves nothing"
+else
+  fail "keep-evidence names a missing source and a size over the limit, and leaves nothing" \
+    "rc=$rc: $out; rc=$rc2: $out2; left $left"
+fi
+finish
