@@ -3,14 +3,18 @@
 folder that can be committed, so that numbers quoted from a long run can still be checked after
 the machine that held the run is gone (the development machine keeps nothing between sittings).
 
-    /usr/bin/python3 scripts/keep-evidence.py SOURCE DEST [--also FILE]... [--max-kib N]
+    /usr/bin/python3 scripts/keep-evidence.py SOURCE DEST [--also FILE]... [--root DIR]
+                                              [--max-kib N]
 
-Kept: every .json, .csv, .tsv, .yaml and .md file under SOURCE, with its manifest, outside the
-run directories (a directory holding a run.json: its result.h5, state and measurement are the
-bulk; ledger.csv lists every run and the kept manifests hold the sha256 of every input, result.h5
-files included). --also adds files from elsewhere (a synthetic case's sealed answer, proof.json),
-each with its manifest, under DEST/also/. DEST/EVIDENCE.md says where it came from. DEST must not
-exist; it is written under a temporary name and renamed, so a failure leaves nothing behind.
+Kept: every .json, .csv, .tsv, .yaml and .md file under SOURCE, outside the run directories (a
+directory holding a run.json: its result.h5, state and measurement are the bulk; ledger.csv
+lists every run, and the kept manifests hold the sha256 of every file the kept artefacts were
+made from, the runs' files included). --also adds files from elsewhere (a synthetic case's sealed answer, proof.json), each
+with its manifest. Each file keeps its path relative to --root (default: the current directory,
+where the workflow ran), so `repose audit DEST/<SOURCE> --root DEST` checks the kept files
+against their manifests and each other, and names as MISSING only what was left out.
+DEST/EVIDENCE.md says where it came from. DEST must not exist; it is written under a temporary
+name and renamed, so a failure leaves nothing behind.
 """
 import argparse
 import datetime
@@ -59,6 +63,7 @@ def main():
     ap.add_argument("source")
     ap.add_argument("dest")
     ap.add_argument("--also", action="append", default=[], metavar="FILE")
+    ap.add_argument("--root", default=".", help="the folder the workflow ran in (default: .)")
     ap.add_argument("--max-kib", type=int, default=4096,
                     help="refuse to keep more than this (default 4096)")
     a = ap.parse_args()
@@ -69,13 +74,22 @@ def main():
     for f in a.also:
         if not os.path.isfile(f):
             fail(f"--also {f}: no such file")
+    root = os.path.abspath(a.root)
+
+    def under_root(path):
+        rel = os.path.relpath(os.path.abspath(path), root)
+        if rel == ".." or rel.startswith("../"):
+            fail(f"{path}: not under --root {a.root}; give the folder the workflow ran in")
+        return rel
+
     files, runs = kept_files(a.source)
     if not files:
         fail(f"{a.source}: no .json/.csv/.tsv/.yaml/.md artefact to keep")
-    pairs = [(os.path.join(a.source, f), f) for f in files]
+    source_rel = under_root(a.source)
+    pairs = [(os.path.join(a.source, f), os.path.join(source_rel, f)) for f in files]
     for f in a.also:
         for p in (f, f + MANIFEST) if os.path.exists(f + MANIFEST) else (f,):
-            pairs.append((p, os.path.join("also", os.path.basename(p))))
+            pairs.append((p, under_root(p)))
     total = sum(os.path.getsize(p) for p, _ in pairs)
     if total > a.max_kib * 1024:
         fail(f"{a.source}: {total / 1024:.0f} KiB to keep, more than --max-kib {a.max_kib}")
@@ -95,13 +109,16 @@ def main():
                     f"({os.cpu_count()} CPUs, {platform.machine()})\n"
                     f"- the checkout that made it: {git_commit(a.source)}\n"
                     f"- {len(pairs)} files, {total / 1024:.0f} KiB; {runs} run directories left "
-                    f"out (their result.h5 sha256 are in the kept manifests' inputs; ledger.csv "
-                    f"lists the runs)\n")
+                    f"out (ledger.csv lists the runs; the kept manifests hold the sha256 of every "
+                    f"file the kept artefacts were made from)\n")
             if a.also:
-                f.write("- from elsewhere, under also/: "
-                        + ", ".join(os.path.abspath(x) for x in a.also) + "\n")
-            f.write("\nThe manifests describe the files as they were made; the run directories "
-                    "are not here, so `repose audit` on this folder reports them MISSING.\n")
+                f.write("- from elsewhere: " + ", ".join(under_root(x) for x in a.also) + "\n")
+            f.write(f"\nEach file is at its path relative to the folder the workflow ran in "
+                    f"({root}). To check the kept files against their manifests and each "
+                    f"other:\n\n    build/repose audit {a.dest}/{source_rel} --root {a.dest}\n\n"
+                    f"It names as MISSING what was left out: the run directories' files that "
+                    f"the kept manifests record as inputs, and the figures and report whose "
+                    f"manifests are kept.\n")
         os.rename(tmp, a.dest)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)

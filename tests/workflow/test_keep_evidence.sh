@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # scripts/keep-evidence.py on a made-up results folder, in a second: it must keep the stage
 # tables and JSON with their manifests, leave out the run directories (a directory with a
-# run.json) and every binary, add --also files under also/, say where it came from, and refuse
-# a destination that exists, a missing source or too much to keep, leaving nothing behind.
+# run.json) and every binary, add --also files, keep each at its path relative to --root, say
+# where it came from, and refuse a destination that exists, a missing source, a source outside
+# --root or too much to keep, leaving nothing behind.
 source "$(dirname "$0")/lib.sh"
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
@@ -22,31 +23,34 @@ echo '{"effect": "none"}' > "$T/answers/case_c.json"
 echo '{"artefact": "case_c.json"}' > "$T/answers/case_c.json.manifest.json"
 KEEP="/usr/bin/python3 scripts/keep-evidence.py"
 
-out=$($KEEP "$S" "$T/kept" --also "$T/answers/case_c.json" 2>&1); rc=$?
+out=$($KEEP "$S" "$T/kept" --also "$T/answers/case_c.json" --root "$T" 2>&1); rc=$?
 got=$(cd "$T/kept" 2>/dev/null && find . -type f | sort | tr '\n' ' ')
-want="./EVIDENCE.md ./also/case_c.json ./also/case_c.json.manifest.json ./benchmarks/loop/design.tsv ./ledger.csv ./loop/round1/recalibration.json ./loop/summary.json ./loop/summary.json.manifest.json "
+want="./EVIDENCE.md ./answers/case_c.json ./answers/case_c.json.manifest.json ./results/case_c/benchmarks/loop/design.tsv ./results/case_c/ledger.csv ./results/case_c/loop/round1/recalibration.json ./results/case_c/loop/summary.json ./results/case_c/loop/summary.json.manifest.json "
 if [ $rc -eq 0 ] && [ "$got" = "$want" ] && grep -q "2 run directories left out" "$T/kept/EVIDENCE.md" \
-  && cmp -s "$S/loop/summary.json" "$T/kept/loop/summary.json"; then
+  && grep -qF "audit $T/kept/results/case_c --root $T/kept" "$T/kept/EVIDENCE.md" \
+  && cmp -s "$S/loop/summary.json" "$T/kept/results/case_c/loop/summary.json"; then
   pass "keep-evidence keeps the tables and manifests, not the runs or binaries"
 else
   fail "keep-evidence keeps the tables and manifests, not the runs or binaries" "rc=$rc: $out; kept: $got"
 fi
 
-out=$($KEEP "$S" "$T/kept" 2>&1); rc=$?
+out=$($KEEP "$S" "$T/kept" --root "$T" 2>&1); rc=$?
 if [ $rc -ne 0 ] && grep -q "kept: exists already" <<<"$out"; then
   pass "keep-evidence refuses a destination that exists"
 else
   fail "keep-evidence refuses a destination that exists" "rc=$rc: $out"
 fi
 
-out=$($KEEP "$T/results/nothing" "$T/kept2" 2>&1); rc=$?
-out2=$($KEEP "$S" "$T/kept3" --max-kib 0 2>&1); rc2=$?
-left=$(find "$T" -maxdepth 1 -name '.keep-evidence-*' -o -maxdepth 1 -name 'kept[23]' | wc -l)
+out=$($KEEP "$T/results/nothing" "$T/kept2" --root "$T" 2>&1); rc=$?
+out2=$($KEEP "$S" "$T/kept3" --root "$T" --max-kib 0 2>&1); rc2=$?
+out3=$($KEEP "$S" "$T/kept4" --root "$T/answers" 2>&1); rc3=$?
+left=$(find "$T" -maxdepth 1 \( -name '.keep-evidence-*' -o -name 'kept[234]' \) | wc -l)
 if [ $rc -ne 0 ] && grep -q "results/nothing: no such results folder" <<<"$out" \
-  && [ $rc2 -ne 0 ] && grep -q "more than --max-kib 0" <<<"$out2" && [ "$left" -eq 0 ]; then
-  pass "keep-evidence names a missing source and a size over the limit, and leaves nothing"
+  && [ $rc2 -ne 0 ] && grep -q "more than --max-kib 0" <<<"$out2" \
+  && [ $rc3 -ne 0 ] && grep -q "case_c: not under --root" <<<"$out3" && [ "$left" -eq 0 ]; then
+  pass "keep-evidence names a missing source, one outside --root and a size over the limit, and leaves nothing"
 else
-  fail "keep-evidence names a missing source and a size over the limit, and leaves nothing" \
-    "rc=$rc: $out; rc=$rc2: $out2; left $left"
+  fail "keep-evidence names a missing source, one outside --root and a size over the limit, and leaves nothing" \
+    "rc=$rc: $out; rc=$rc2: $out2; rc=$rc3: $out3; left $left"
 fi
 finish
