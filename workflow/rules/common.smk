@@ -231,22 +231,47 @@ def loop_fits(wildcards):
     return [f"{R}/fit/{c}.json" for c in CONTAINERS]
 
 
-# Round k's recalibrate checkpoint, read only when it is not older than what it is made from.
-# Snakemake 7.21 takes a checkpoint's output on disk as final while the checkpoint is not yet a
-# job of the DAG: a resume that remakes round 1 reads rounds 2 and 3 as they were, and a job
-# built from round 3's old table stays in Snakemake's job cache, which hands it back (old runs
-# and all) once round 3 is remade (docs/workflow.md, "A stale round's runs"). An output older
-# than one of the checkpoint's inputs is one that Snakemake will remake (an input newer than an
-# output re-runs a job), so it is reported as not yet made, and the rule asking waits for it.
+# Round k's recalibrate checkpoint, read only when Snakemake will not remake it for an input
+# changed since. Snakemake 7.21 takes a checkpoint's output on disk as final while the checkpoint
+# is not yet a job of the DAG: a resume that remakes round 1 reads rounds 2 and 3 as they were,
+# and a job built from round 3's old table stays in Snakemake's job cache, which hands it back
+# (old runs and all) once round 3 is remade (docs/workflow.md, "A stale round's runs"). So an
+# output that Snakemake will remake is reported as not yet made, and the rule asking waits for
+# it. It must be one Snakemake will remake: a checkpoint reported incomplete that then does not
+# run leaves the rule asking to run with its input unresolved.
 def round_output(k):
     output = checkpoints.recalibrate.get(round=str(k)).output
-    made = os.stat(output.recalibration).st_mtime
     sources = recalibrate_inputs(types.SimpleNamespace(round=str(k)))
     paths = [sources["root"], *sources["discrepancies"], *sources["recalibrations"]]
-    if any(os.path.exists(p) and os.stat(p).st_mtime > made for p in paths):
+    if snakemake_remakes(output, paths):
         raise IncompleteCheckpointException(checkpoints.recalibrate.rule,
                                             checkpoint_target(output.recalibration))
     return output
+
+
+# Snakemake 7.21's own test for an input updated since a job's outputs (dag.py, update_needrun):
+# newer than the oldest output, and not a file under 100000 bytes whose checksum, recorded with
+# every output when the job ran, is its checksum now (a file rewritten with the same bytes
+# re-runs nothing). An input with no checksum recorded re-runs the job; outside a run (no
+# persistence, as in --lint) the test is on time alone.
+SNAKEMAKE_CHECKSUM_LIMIT = 100000
+
+
+def snakemake_remakes(outputs, inputs):
+    outputs = [str(o) for o in outputs if os.path.exists(o)]
+    if not outputs:
+        return False
+    made = min(os.stat(o).st_mtime for o in outputs)
+    persistence = getattr(workflow, "persistence", None)
+    for path in inputs:
+        if not os.path.exists(path) or os.stat(path).st_mtime <= made:
+            continue
+        if persistence is None or os.path.getsize(path) >= SNAKEMAKE_CHECKSUM_LIMIT:
+            return True
+        recorded = {persistence.metadata(o).get("input_checksums", {}).get(path) for o in outputs}
+        if len(recorded) != 1 or None in recorded or recorded.pop() != sha256_of(path):
+            return True
+    return False
 
 
 def recalibration_file(k):
