@@ -67,4 +67,16 @@ grep -q "steps/s" "$log" && pass "simulation progress in $log" || fail "progress
 # A second invocation has nothing to do
 smoke --dry-run > "$WORK/dry.log" 2>&1
 grep -q "Nothing to be done" "$WORK/dry.log" && pass "re-run: nothing to be done" || fail "re-run" "$(tail -5 "$WORK/dry.log")"
+# A run that the verification table does not have (as one planned from a table remade since):
+# it stops with a message that names the run and says to invoke the workflow again, and
+# prepares nothing
+stale=acrylic_box-root2-deadbeef-1
+"$SNAKEMAKE" "$R/verify/$stale/run.json" --profile workflow/profiles/smoke --configfile config/smoke.yaml \
+  "$WORK/test.yaml" > "$WORK/stale.log" 2>&1; rc=$?
+if [ $rc -ne 0 ] && grep -q "no verify run $stale in the table that lays out its stage now.*invoke the workflow again" \
+  "$WORK/stale.log" && [ ! -e "$R/verify/$stale" ]; then
+  pass "a run the table does not have stops, named, with 'invoke the workflow again'"
+else
+  fail "a run the table does not have stops, named" "rc=$rc: $(tail -5 "$WORK/stale.log")"
+fi
 finish
