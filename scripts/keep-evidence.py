@@ -3,16 +3,17 @@
 folder that can be committed, so that numbers quoted from a long run can still be checked after
 the machine that held the run is gone (the development machine keeps nothing between sittings).
 
-    /usr/bin/python3 scripts/keep-evidence.py SOURCE DEST [--also FILE]... [--root DIR]
+    /usr/bin/python3 scripts/keep-evidence.py SOURCE DEST [--also PATH]... [--root DIR]
                                               [--max-kib N]
 
 Kept: every .json, .csv, .tsv, .yaml and .md file under SOURCE, outside the run directories (a
 directory holding a run.json: its result.h5, state and measurement are the bulk; ledger.csv
 lists every run, and the kept manifests hold the sha256 of every file the kept artefacts were
-made from, the runs' files included). --also adds files from elsewhere (a synthetic case's sealed answer, proof.json), each
-with its manifest. Each file keeps its path relative to --root (default: the current directory,
-where the workflow ran), so `repose audit DEST/<SOURCE> --root DEST` checks the kept files
-against their manifests and each other, and names as MISSING only what was left out.
+made from, the runs' files included). --also adds files from elsewhere (a synthetic case's
+sealed answer, proof.json), each with its manifest, or folders, kept as SOURCE is (a synthetic
+case's variety folder). Each file keeps its path relative to --root (default: the current
+directory, where the workflow ran), so `repose audit DEST/<SOURCE> --root DEST` checks the kept
+files against their manifests and each other, and names as MISSING only what was left out.
 DEST/EVIDENCE.md says where it came from. DEST must not exist; it is written under a temporary
 name and renamed, so a failure leaves nothing behind.
 """
@@ -62,7 +63,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("source")
     ap.add_argument("dest")
-    ap.add_argument("--also", action="append", default=[], metavar="FILE")
+    ap.add_argument("--also", action="append", default=[], metavar="PATH")
     ap.add_argument("--root", default=".", help="the folder the workflow ran in (default: .)")
     ap.add_argument("--max-kib", type=int, default=4096,
                     help="refuse to keep more than this (default 4096)")
@@ -72,8 +73,8 @@ def main():
     if os.path.exists(a.dest):
         fail(f"{a.dest}: exists already; evidence is kept once, remove it first to remake it")
     for f in a.also:
-        if not os.path.isfile(f):
-            fail(f"--also {f}: no such file")
+        if not os.path.exists(f):
+            fail(f"--also {f}: no such file or folder")
     root = os.path.abspath(a.root)
 
     def under_root(path):
@@ -88,6 +89,11 @@ def main():
     source_rel = under_root(a.source)
     pairs = [(os.path.join(a.source, f), os.path.join(source_rel, f)) for f in files]
     for f in a.also:
+        if os.path.isdir(f):
+            more, n = kept_files(f)
+            runs += n
+            pairs += [(os.path.join(f, x), os.path.join(under_root(f), x)) for x in more]
+            continue
         for p in (f, f + MANIFEST) if os.path.exists(f + MANIFEST) else (f,):
             pairs.append((p, under_root(p)))
     total = sum(os.path.getsize(p) for p, _ in pairs)

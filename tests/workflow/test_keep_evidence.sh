@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # scripts/keep-evidence.py on a made-up results folder, in a second: it must keep the stage
 # tables and JSON with their manifests, leave out the run directories (a directory with a
-# run.json) and every binary, add --also files, keep each at its path relative to --root, say
+# run.json) and every binary, add --also files and folders, keep each at its path relative to --root, say
 # where it came from, and refuse a destination that exists, a missing source, a source outside
 # --root or too much to keep, leaving nothing behind.
 source "$(dirname "$0")/lib.sh"
@@ -20,12 +20,14 @@ for d in runs/acrylic_box-s0.100-r0.010-1 loop/acrylic_box-root1-size_std-1; do
   echo '{}' > "$S/$d/run.json"; echo '{}' > "$S/$d/measurement.json"; : > "$S/$d/result.h5"
 done
 echo '{"effect": "none"}' > "$T/answers/case_c.json"
+mkdir -p "$T/varieties/case_c" && printf 'container,observable\n' > "$T/varieties/case_c/measured.csv"
+: > "$T/varieties/case_c/kernel.stl"
 echo '{"artefact": "case_c.json"}' > "$T/answers/case_c.json.manifest.json"
 KEEP="/usr/bin/python3 scripts/keep-evidence.py"
 
-out=$($KEEP "$S" "$T/kept" --also "$T/answers/case_c.json" --root "$T" 2>&1); rc=$?
+out=$($KEEP "$S" "$T/kept" --also "$T/answers/case_c.json" --also "$T/varieties/case_c" --root "$T" 2>&1); rc=$?
 got=$(cd "$T/kept" 2>/dev/null && find . -type f | sort | tr '\n' ' ')
-want="./EVIDENCE.md ./answers/case_c.json ./answers/case_c.json.manifest.json ./results/case_c/benchmarks/loop/design.tsv ./results/case_c/ledger.csv ./results/case_c/loop/round1/recalibration.json ./results/case_c/loop/summary.json ./results/case_c/loop/summary.json.manifest.json "
+want="./EVIDENCE.md ./answers/case_c.json ./answers/case_c.json.manifest.json ./results/case_c/benchmarks/loop/design.tsv ./results/case_c/ledger.csv ./results/case_c/loop/round1/recalibration.json ./results/case_c/loop/summary.json ./results/case_c/loop/summary.json.manifest.json ./varieties/case_c/measured.csv "
 if [ $rc -eq 0 ] && [ "$got" = "$want" ] && grep -q "2 run directories left out" "$T/kept/EVIDENCE.md" \
   && grep -qF "audit $T/kept/results/case_c --root $T/kept" "$T/kept/EVIDENCE.md" \
   && cmp -s "$S/loop/summary.json" "$T/kept/results/case_c/loop/summary.json"; then
