@@ -13,7 +13,8 @@
 # it), so some 550 runs and 10 h for the three. Case a has run (the loop named aspect_scale,
 # fitted theta 0.300 +/- 0.017, held-out error ratio 0.073, under schema 1: docs/loop-evidence.md). Case b
 # named size_std (0.272 +/- 0.018 for the true 0.25) and was lost in its first round with the machine that
-# held it; b and c are to come.
+# held it; b is to come again. Case c has run (residual within noise, nothing added: 162 runs, 4.1 h of
+# engine time, 2 h 16 min of the 2 cores; docs/evidence/full-scale-case-c).
 synthetic:
   cases:
     - {name: longdan5_synthetic_a, effect: aspect_scale, theta: 0.3, static_friction: 0.3, rolling_friction: 0.05, replicates: 5}
