@@ -6,10 +6,11 @@ the machine that held the run is gone (the development machine keeps nothing bet
     /usr/bin/python3 scripts/keep-evidence.py SOURCE DEST [--also PATH]... [--root DIR]
                                               [--max-kib N]
 
-Kept: every .json, .csv, .tsv, .yaml and .md file under SOURCE, outside the run directories (a
-directory holding a run.json: its result.h5, state and measurement are the bulk; ledger.csv
-lists every run, and the kept manifests hold the sha256 of every file the kept artefacts were
-made from, the runs' files included). --also adds files from elsewhere (a synthetic case's
+Kept: every .json, .csv, .tsv, .yaml, .md and .txt file under SOURCE, and the figures (.png) and
+the self-contained HTML report, so that what the report showed can still be read; all outside the
+run directories (a directory holding a run.json: its result.h5, state and measurement are the
+bulk; ledger.csv lists every run, and the kept manifests hold the sha256 of every file the kept
+artefacts were made from, the runs' files included). --also adds files from elsewhere (a synthetic case's
 sealed answer, proof.json), each with its manifest, or folders, kept as SOURCE is (a synthetic
 case's variety folder). Each file keeps its path relative to --root (default: the current
 directory, where the workflow ran), so `repose audit DEST/<SOURCE> --root DEST` checks the kept
@@ -26,7 +27,7 @@ import subprocess
 import sys
 import tempfile
 
-KEPT = (".json", ".csv", ".tsv", ".yaml", ".md")
+KEPT = (".json", ".csv", ".tsv", ".yaml", ".md", ".txt", ".png", ".html")
 MANIFEST = ".manifest.json"
 
 
@@ -85,7 +86,7 @@ def main():
 
     files, runs = kept_files(a.source)
     if not files:
-        fail(f"{a.source}: no .json/.csv/.tsv/.yaml/.md artefact to keep")
+        fail(f"{a.source}: no .json/.csv/.tsv/.yaml/.md/.txt/.png/.html artefact to keep")
     source_rel = under_root(a.source)
     pairs = [(os.path.join(a.source, f), os.path.join(source_rel, f)) for f in files]
     for f in a.also:
@@ -123,8 +124,7 @@ def main():
                     f"({root}). To check the kept files against their manifests and each "
                     f"other:\n\n    build/repose audit {a.dest}/{source_rel} --root {a.dest}\n\n"
                     f"It names as MISSING what was left out: the run directories' files that "
-                    f"the kept manifests record as inputs, and the figures and report whose "
-                    f"manifests are kept.\n")
+                    f"the kept manifests record as inputs, and the engine binary.\n")
         os.rename(tmp, a.dest)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # scripts/keep-evidence.py on a made-up results folder, in a second: it must keep the stage
-# tables and JSON with their manifests, leave out the run directories (a directory with a
-# run.json) and every binary, add --also files and folders, keep each at its path relative to --root, say
+# tables, JSON, text checks, figures and report with their manifests, leave out the run
+# directories (a directory with a run.json), meshes and logs, add --also files and folders, keep each at its path relative to --root, say
 # where it came from, and refuse a destination that exists, a missing source, a source outside
 # --root or too much to keep, leaving nothing behind.
 source "$(dirname "$0")/lib.sh"
@@ -9,13 +9,14 @@ T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 S=$T/results/case_c
 mkdir -p "$S/loop/round1" "$S/runs/acrylic_box-s0.100-r0.010-1" "$S/loop/acrylic_box-root1-size_std-1" \
-  "$S/benchmarks/loop" "$S/report" "$T/answers"
+  "$S/benchmarks/loop" "$S/report" "$S/figures" "$S/checks" "$S/logs" "$T/answers"
 echo '{"outcome": "within noise"}' > "$S/loop/summary.json"
 echo '{"artefact": "summary.json"}' > "$S/loop/summary.json.manifest.json"
 printf 'run_id,seed\nx,1\n' > "$S/ledger.csv"
 printf 's\n1.0\n' > "$S/benchmarks/loop/design.tsv"
 echo '{}' > "$S/loop/round1/recalibration.json"
-: > "$S/report/index.html"; : > "$S/report/figure.png"
+echo '<html></html>' > "$S/report/index.html"; printf '\x89PNG' > "$S/figures/profile_fit.png"
+echo 'variety ok' > "$S/checks/variety.txt"; echo 'log' > "$S/logs/fit.log"
 for d in runs/acrylic_box-s0.100-r0.010-1 loop/acrylic_box-root1-size_std-1; do
   echo '{}' > "$S/$d/run.json"; echo '{}' > "$S/$d/measurement.json"; : > "$S/$d/result.h5"
 done
@@ -27,13 +28,13 @@ KEEP="/usr/bin/python3 scripts/keep-evidence.py"
 
 out=$($KEEP "$S" "$T/kept" --also "$T/answers/case_c.json" --also "$T/varieties/case_c" --root "$T" 2>&1); rc=$?
 got=$(cd "$T/kept" 2>/dev/null && find . -type f | sort | tr '\n' ' ')
-want="./EVIDENCE.md ./answers/case_c.json ./answers/case_c.json.manifest.json ./results/case_c/benchmarks/loop/design.tsv ./results/case_c/ledger.csv ./results/case_c/loop/round1/recalibration.json ./results/case_c/loop/summary.json ./results/case_c/loop/summary.json.manifest.json ./varieties/case_c/measured.csv "
+want="./EVIDENCE.md ./answers/case_c.json ./answers/case_c.json.manifest.json ./results/case_c/benchmarks/loop/design.tsv ./results/case_c/checks/variety.txt ./results/case_c/figures/profile_fit.png ./results/case_c/ledger.csv ./results/case_c/loop/round1/recalibration.json ./results/case_c/loop/summary.json ./results/case_c/loop/summary.json.manifest.json ./results/case_c/report/index.html ./varieties/case_c/measured.csv "
 if [ $rc -eq 0 ] && [ "$got" = "$want" ] && grep -q "2 run directories left out" "$T/kept/EVIDENCE.md" \
   && grep -qF "audit $T/kept/results/case_c --root $T/kept" "$T/kept/EVIDENCE.md" \
   && cmp -s "$S/loop/summary.json" "$T/kept/results/case_c/loop/summary.json"; then
-  pass "keep-evidence keeps the tables and manifests, not the runs or binaries"
+  pass "keep-evidence keeps the tables, manifests, checks, figures and report, not the runs, meshes or logs"
 else
-  fail "keep-evidence keeps the tables and manifests, not the runs or binaries" "rc=$rc: $out; kept: $got"
+  fail "keep-evidence keeps the tables, manifests, checks, figures and report, not the runs, meshes or logs" "rc=$rc: $out; kept: $got"
 fi
 
 out=$($KEEP "$S" "$T/kept" --root "$T" 2>&1); rc=$?
