@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Keeps the small, readable artefacts of one results folder (a variety or a synthetic case) in a
 folder that can be committed, so that numbers quoted from a long run can still be checked after
-the machine that held the run is gone (the development machine keeps nothing between sittings).
+the machine that held the run is gone (the development machine need not keep anything between
+sittings).
 
     /usr/bin/python3 scripts/keep-evidence.py SOURCE DEST [--also PATH]... [--root DIR]
                                               [--max-kib N]
