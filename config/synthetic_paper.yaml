@@ -8,12 +8,13 @@
 #   /usr/bin/snakemake synthetic_proof --cores 2 --configfile config/synthetic_paper.yaml
 # Cost: 10 runs per case to make the data, then a full calibration (about 100 runs of 60-130 s of
 # one core) and the loop (7 candidates x 2 containers x 3 pairs, then 10 runs a recalibration
-# round, at most 2) per case. First estimated at some 520 runs and 6 h of the 2-core development
+# round, at most 3) per case. First estimated at some 520 runs and 6 h of the 2-core development
 # machine; case a took 182 runs and 6.9 h of engine time (114 min per 100 runs with CI beside
 # it), so some 550 runs and 10 h for the three. Case a has run (the loop named aspect_scale,
 # fitted theta 0.300 +/- 0.017, held-out error ratio 0.073, under schema 1: docs/loop-evidence.md). Case b
-# named size_std (0.272 +/- 0.018 for the true 0.25) and was lost in its first round with the machine that
-# held it; b is to come again. Case c has run (residual within noise, nothing added: 162 runs, 4.1 h of
+# ran again from nothing after its first folder was lost: it named size_std (0.288 +/- 0.021 for the
+# true 0.25), round 1 cut the held-out error from 5.48 to 1.44 sd, and round 2 was running when
+# last recorded (docs/evidence/full-scale-case-b). Case c has run (residual within noise, nothing added: 162 runs, 4.1 h of
 # engine time, 2 h 16 min of the 2 cores; docs/evidence/full-scale-case-c).
 synthetic:
   cases:
