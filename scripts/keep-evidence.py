@@ -125,7 +125,9 @@ def main():
                     f"({root}). To check the kept files against their manifests and each "
                     f"other:\n\n    build/repose audit {a.dest}/{source_rel} --root {a.dest}\n\n"
                     f"It names as MISSING what was left out: the run directories' files that "
-                    f"the kept manifests record as inputs, and the engine binary.\n")
+                    f"the kept manifests record as inputs, the engine binary, and the checkout's "
+                    f"own files (data/paper, the report template) that the figures and report "
+                    f"were made from.\n")
         os.rename(tmp, a.dest)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
