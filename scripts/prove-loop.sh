@@ -4,6 +4,7 @@
 # included), then judges them against their sealed answers (rule synthetic_proof).
 #   bash scripts/prove-loop.sh [--config FILE]... [--case NAME]... [--cores N] [-- SNAKEMAKE ARGS...]
 #   bash scripts/prove-loop.sh [--config FILE]... [--case NAME]... --status   (how far; runs nothing)
+#   bash scripts/prove-loop.sh [--config FILE]... [--case NAME]... --judge    (the proof alone)
 # The config files are merged in order over config/paper.yaml; the default is
 # config/synthetic_paper.yaml (the full scale: some 550 runs, some 10 h of a 2-core machine). A
 # second call carries on where the first stopped. The verdicts land in
@@ -12,13 +13,17 @@
 # call lifts. --case keeps only the named cases of the configs: their data, calibrations and a
 # proof.json that judges them alone. The cases share no run (seeds are functions of the names),
 # so a case made alone is the same as in the whole, and a proof too long for one sitting can be
-# made a case at a time.
+# made a case at a time. --judge runs rule synthetic_proof alone, on the answers and loop summaries
+# as they are: cases made a case at a time (in one results folder, or brought together from
+# several) are judged as one proof, and nothing upstream is remade, so a folder whose runs were
+# left out (docs/evidence) can be judged too. A case not made yet stops it, named.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 CONFIGS=()
 CORES=$(nproc)
 EXTRA=()
 STATUS=0
+JUDGE=0
 ONLY=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -27,8 +32,9 @@ while [ $# -gt 0 ]; do
     --cores) CORES=$2; shift 2 ;;
     --case) ONLY+=("$2"); shift 2 ;;
     --status) STATUS=1; shift ;;
+    --judge) JUDGE=1; shift ;;
     --) shift; EXTRA=("$@"); break ;;
-    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
     *) echo "prove-loop.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -105,6 +111,18 @@ else:
 PY
   exit 0
 fi
+if [ $JUDGE -eq 1 ]; then
+  missing=()
+  for case in $CASES; do
+    for f in "$RESULTS/synthetic/answers/$case.json" "$RESULTS/$case/loop/summary.json"; do
+      [ -f "$f" ] || missing+=("$f")
+    done
+  done
+  if [ ${#missing[@]} -gt 0 ]; then
+    echo "prove-loop.sh --judge: not made yet: ${missing[*]} (run it without --judge to make them)" >&2
+    exit 2
+  fi
+fi
 bash scripts/reproduce.sh --build-only --cores "$CORES"
 BUILD=${REPOSE_BUILD_DIR:-build}
 # A run killed with the session leaves Snakemake's lock behind; with no Snakemake working in
@@ -123,8 +141,16 @@ fi
 smk() {  # target, then config pairs
   local target=$1; shift
   /usr/bin/snakemake "$target" --cores "$CORES" --configfile "${CONFIGS[@]}" --rerun-incomplete \
-    --show-failed-logs "${EXTRA[@]}" --config engine="$BUILD/repose" "$@"
+    --show-failed-logs "${EXTRA[@]}" "${ALLOWED[@]}" --config engine="$BUILD/repose" "$@"
 }
+ALLOWED=()
+if [ $JUDGE -eq 1 ]; then
+  echo "== judging the cases against their answers, as their loops left them"
+  ALLOWED=(--allowed-rules synthetic_proof)  # the rest are files, never remade
+  smk synthetic_proof
+  echo "proof: $RESULTS/synthetic/proof.html"
+  exit 0
+fi
 echo "== synthetic data for: $CASES"
 smk synthetic_data
 for case in $CASES; do
