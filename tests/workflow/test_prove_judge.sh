@@ -3,8 +3,8 @@
 # a case made in another folder, or kept without its runs, has): it must refuse while a case's
 # summary is missing, naming the file and making nothing; then judge the two cases as one proof
 # (an effect case that passes and a null case that passes: the whole passes) with rule
-# synthetic_proof alone. Without --allowed-rules Snakemake would remake the answers' synthetic
-# runs, which are absent, so this fails if the judge lets any other rule run.
+# synthetic_proof alone. Case x's variety file is made newer than its answer, so Snakemake would
+# remake the answer (from synthetic runs that are absent) if the judge let any other rule run.
 source "$(dirname "$0")/lib.sh"
 scratch_setup
 RES=$T/results
@@ -17,6 +17,9 @@ for c in x y; do
   echo "{\"case\": \"tiny_synthetic_$c\", \"effect\": \"$effect\", \"theta\": 0.25, \"static_friction\": 0.3, \"rolling_friction\": 0.05}" \
     > "$RES/synthetic/answers/tiny_synthetic_$c.json"
 done
+mkdir -p "$RES/synthetic/varieties/tiny_synthetic_x"
+echo 'container,observable,replicate,value' > "$RES/synthetic/varieties/tiny_synthetic_x/measured.csv"
+touch -d '+1 minute' "$RES/synthetic/varieties/tiny_synthetic_x/measured.csv"
 echo '{"outcome": "effect chosen", "chosen": "size_std", "added": {"effect": "size_std", "theta": 0.24},
   "verdict": "made up", "held_out_rms_normalised_error": {"before": 5.0, "after": 1.25, "ratio": 0.25},
   "chi_square_after_refit": {"value": 242.0, "dof": 6, "p": 0.00025}, "rounds": []}' \
@@ -47,7 +50,7 @@ print(' '.join(f\"{c['case']}={c['pass']}\" for c in p['cases']), 'nulls=' + str
       'all=' + str(p['pass']))" "$RES/synthetic/proof.json" 2>&1)
 if [ $rc -eq 0 ] && [ "$jobs" = "synthetic_proof=1 " ] \
   && [ "$verdict" = "tiny_synthetic_x=True tiny_synthetic_y=True nulls=1 all=True" ] \
-  && [ ! -e "$RES/tiny/synthetic" ] && [ ! -e "$RES/synthetic/varieties" ]; then
+  && [ ! -e "$RES/tiny/synthetic" ]; then
   pass "prove-loop --judge judges both cases as one proof (the whole passes) with rule synthetic_proof alone"
 else
   fail "prove-loop --judge judges both cases as one proof" "rc=$rc jobs='$jobs' verdict='$verdict': $(tail -8 <<<"$out")"
