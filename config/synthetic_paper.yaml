@@ -12,10 +12,11 @@
 # machine; case a took 182 runs and 6.9 h of engine time (114 min per 100 runs with CI beside
 # it), so some 550 runs and 10 h for the three. Case a has run (the loop named aspect_scale,
 # fitted theta 0.300 +/- 0.017, held-out error ratio 0.073, under schema 1: docs/loop-evidence.md). Case b
-# ran again from nothing after its first folder was lost: it named size_std (0.288 +/- 0.021 for the
-# true 0.25), round 1 cut the held-out error from 5.48 to 1.44 sd, and round 3 (theta 0.245)
-# was running when last recorded (docs/evidence/full-scale-case-b). Case c has run (residual within noise, nothing added: 162 runs, 4.1 h of
-# engine time, 2 h 16 min of the 2 cores; docs/evidence/full-scale-case-c).
+# ran again from nothing after its first folder was lost: it named size_std, recalibrated it to
+# 0.245 +/- 0.029 (the true 0.25) and cut the held-out error from 5.47 to 1.31 sd (ratio 0.24; 182
+# runs, 5.6 h of engine time, 3 h of the 2 cores; docs/evidence/full-scale-case-b). Case c has run (residual within noise, nothing added: 162 runs, 4.1 h of
+# engine time, 2 h 16 min of the 2 cores; docs/evidence/full-scale-case-c). Cases b and c judged
+# as one proof pass (prove-loop.sh --judge: docs/evidence/full-scale-proof).
 synthetic:
   cases:
     - {name: longdan5_synthetic_a, effect: aspect_scale, theta: 0.3, static_friction: 0.3, rolling_friction: 0.05, replicates: 5}
