@@ -105,7 +105,12 @@ for case in cases:
         line.append("loop not done")
     print("; ".join(line))
 if os.path.exists(proof):
-    print(f"proof: {'PASS' if load(proof).get('pass') else 'FAIL'} ({proof})")
+    # A proof judges the cases it was made with, which need not be these (--case, --judge).
+    p = load(proof)
+    judged = [c.get("case") for c in p.get("cases", [])]
+    left = [c for c in cases if c not in judged]
+    print(f"proof: {'PASS' if p.get('pass') else 'FAIL'} ({proof}): judged {' '.join(judged) or 'none'}"
+          + (f"; not judged: {' '.join(left)}" if left else ""))
 else:
     print(f"proof: not judged yet ({proof})")
 PY

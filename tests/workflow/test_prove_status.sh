@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # scripts/prove-loop.sh --status on a made-up results folder, in a second: for each case it must
 # count what is on disk (synthetic, design, verification, loop and after-runs), give the loop's
-# outcome where it has run, and the proof's verdict; and it must run nothing. --case keeps only
+# outcome where it has run, and the proof's verdict with the cases it judged and those it did not (a
+# proof made with --case judges only some); and it must run nothing. --case keeps only
 # the named cases and refuses one the configs lack.
 source "$(dirname "$0")/lib.sh"
 scratch_setup
@@ -33,14 +34,15 @@ if [ $rc -eq 0 ] && grep -qxF "$want_x" <<<"$out" && grep -qxF "$want_y" <<<"$ou
 else
   fail "prove-loop --status counts each case's runs and gives the loop's outcome" "rc=$rc: $out"
 fi
-echo '{"pass": true}' > "$RES/synthetic/proof.json"
+echo '{"pass": true, "cases": [{"case": "tiny_synthetic_x"}]}' > "$RES/synthetic/proof.json"
 out=$(bash scripts/prove-loop.sh --status --config config/smoke.yaml --config config/loop_smoke.yaml \
   --config config/synthetic_smoke.yaml --config "$T/status.yaml" 2>&1)
-if grep -qxF "proof: PASS ($RES/synthetic/proof.json)" <<<"$out" && ! grep -q '^== ' <<<"$out" \
+if grep -qxF "proof: PASS ($RES/synthetic/proof.json): judged tiny_synthetic_x; not judged: tiny_synthetic_y" <<<"$out" \
+  && ! grep -q '^== ' <<<"$out" \
   && [ ! -e "$RES/synthetic/varieties" ] && [ ! -e "$RES/tiny_synthetic_y/runs" ]; then
-  pass "prove-loop --status gives the proof's verdict and runs nothing"
+  pass "prove-loop --status gives the proof's verdict, the cases it judged and those it did not, and runs nothing"
 else
-  fail "prove-loop --status gives the proof's verdict and runs nothing" "$out"
+  fail "prove-loop --status gives the proof's verdict and the cases it judged" "$out"
 fi
 out=$(bash scripts/prove-loop.sh --status --config config/smoke.yaml --config config/loop_smoke.yaml \
   --config config/synthetic_smoke.yaml --config "$T/status.yaml" --case tiny_synthetic_y 2>&1); rc=$?
