@@ -1,17 +1,22 @@
 #!/usr/bin/env bash
 # The full reproduction on a fresh Debian machine: installs the missing Debian packages, builds
 # the engine, runs the workflow with the paper's design (config/paper.yaml) and audits the result.
-#   bash scripts/reproduce.sh [--variety NAME] [--cores N] [--build-only] [--with-proof]
-#                             [-- SNAKEMAKE ARGS...]
+#   bash scripts/reproduce.sh [--variety NAME] [--cores N] [--build-only]
+#                             [--with-proof | --proof FILE] [-- SNAKEMAKE ARGS...]
 # The report lands in results/<variety>/report/index.html. --with-proof first runs the loop's
 # proof on synthetic data (scripts/prove-loop.sh, full scale: some 10 h more on 2 cores,
-# resumable) and the report then shows its verdicts.
+# resumable) and the report then shows its verdicts. --proof FILE shows a proof already made
+# (a proof.json of rule synthetic_proof, e.g. judged case by case with prove-loop.sh --judge)
+# and runs none. (A second --config among the Snakemake arguments would replace this script's,
+# variety and engine with them, so the proof has its own option.)
 set -euo pipefail
+HERE=$(pwd)
 cd "$(dirname "$0")/.."
 VARIETY=longdan5
 CORES=$(nproc)
 BUILD_ONLY=0
 WITH_PROOF=0
+PROOF_FILE=
 EXTRA=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -19,11 +24,19 @@ while [ $# -gt 0 ]; do
     --cores) CORES=$2; shift 2 ;;
     --build-only) BUILD_ONLY=1; shift ;;
     --with-proof) WITH_PROOF=1; shift ;;
+    --proof)
+      [ $# -ge 2 ] || { echo "reproduce.sh: --proof needs a file" >&2; exit 2; }
+      case $2 in /*) PROOF_FILE=$2 ;; *) PROOF_FILE=$HERE/$2 ;; esac
+      shift 2 ;;
     --) shift; EXTRA=("$@"); break ;;
-    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
     *) echo "reproduce.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
+if [ -n "$PROOF_FILE" ]; then
+  [ "$WITH_PROOF" -eq 0 ] || { echo "reproduce.sh: --with-proof makes a proof, --proof shows one made: give one" >&2; exit 2; }
+  [ -f "$PROOF_FILE" ] || { echo "reproduce.sh: --proof $PROOF_FILE: no such file" >&2; exit 2; }
+fi
 bash scripts/install-deps.sh
 BUILD=${REPOSE_BUILD_DIR:-build}
 cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release > "$BUILD.configure.log" 2>&1 || { cat "$BUILD.configure.log"; exit 1; }
@@ -35,6 +48,7 @@ if [ "$WITH_PROOF" -eq 1 ]; then
   bash scripts/prove-loop.sh --cores "$CORES"
   PROOF=(synthetic_proof=results/synthetic/proof.json)
 fi
+[ -z "$PROOF_FILE" ] || PROOF=(synthetic_proof="$PROOF_FILE")
 # Debian's snakemake, so that its scripts run under /usr/bin/python3 with Debian's packages.
 /usr/bin/snakemake --cores "$CORES" --config variety="$VARIETY" engine="$BUILD/repose" "${PROOF[@]}" \
   --rerun-incomplete --show-failed-logs "${EXTRA[@]}"
