@@ -34,7 +34,7 @@ while [ $# -gt 0 ]; do
     --status) STATUS=1; shift ;;
     --judge) JUDGE=1; shift ;;
     --) shift; EXTRA=("$@"); break ;;
-    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,19p' "$0"; exit 0 ;;
     *) echo "prove-loop.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
