@@ -2,7 +2,7 @@
 # The full reproduction on a fresh Debian machine: installs the missing Debian packages, builds
 # the engine, runs the workflow with the paper's design (config/paper.yaml) and audits the result.
 #   bash scripts/reproduce.sh [--variety NAME] [--cores N] [--build-only]
-#                             [--with-proof | --proof FILE] [-- SNAKEMAKE ARGS...]
+#                             [--with-proof | --proof FILE] [-- SNAKEMAKE ARGS...]   (-n: a dry run)
 # The report lands in results/<variety>/report/index.html. --with-proof first runs the loop's
 # proof on synthetic data (scripts/prove-loop.sh, full scale: some 10 h more on 2 cores,
 # resumable) and the report then shows its verdicts. --proof FILE shows a proof already made
@@ -43,14 +43,24 @@ cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release > "$BUILD.configure.log" 2>&1 
 # The engine alone: the unit tests (42 of the 115 files) are scripts/run-tests.sh's to build.
 cmake --build "$BUILD" -j"$CORES" --target repose
 [ "$BUILD_ONLY" -eq 1 ] && exit 0
+# A dry run among the Snakemake arguments: the proof is dry-run too, and nothing is audited.
+DRY=0
+for a in "${EXTRA[@]}"; do
+  case $a in -n|--dry-run|--dryrun) DRY=1 ;; esac
+done
 PROOF=()
 if [ "$WITH_PROOF" -eq 1 ]; then
-  bash scripts/prove-loop.sh --cores "$CORES"
+  if [ $DRY -eq 1 ]; then
+    bash scripts/prove-loop.sh --cores "$CORES" -- -n
+  else
+    bash scripts/prove-loop.sh --cores "$CORES"
+  fi
   PROOF=(synthetic_proof=results/synthetic/proof.json)
 fi
 [ -z "$PROOF_FILE" ] || PROOF=(synthetic_proof="$PROOF_FILE")
 # Debian's snakemake, so that its scripts run under /usr/bin/python3 with Debian's packages.
 /usr/bin/snakemake --cores "$CORES" --config variety="$VARIETY" engine="$BUILD/repose" "${PROOF[@]}" \
   --rerun-incomplete --show-failed-logs "${EXTRA[@]}"
+[ $DRY -eq 0 ] || { echo "reproduce.sh: a dry run: nothing made, nothing audited"; exit 0; }
 "$BUILD/repose" audit "results/$VARIETY"
 echo "report: results/$VARIETY/report/index.html"
