@@ -7,8 +7,8 @@
 # proof on synthetic data (scripts/prove-loop.sh, full scale: some 10 h more on 2 cores,
 # resumable) and the report then shows its verdicts. --proof FILE shows a proof already made
 # (a proof.json of rule synthetic_proof, e.g. judged case by case with prove-loop.sh --judge)
-# and runs none. (A second --config among the Snakemake arguments would replace this script's,
-# variety and engine with them, so the proof has its own option.)
+# and runs none. (It has its own option because a second --config among the Snakemake arguments
+# would replace this script's, and with it the variety and the engine.)
 set -euo pipefail
 HERE=$(pwd)
 cd "$(dirname "$0")/.."
