@@ -44,9 +44,20 @@ cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release > "$BUILD.configure.log" 2>&1 
 cmake --build "$BUILD" -j"$CORES" --target repose
 [ "$BUILD_ONLY" -eq 1 ] && exit 0
 # A dry run among the Snakemake arguments: the proof is dry-run too, and nothing is audited.
+# Short flags cluster as argparse reads them (-np, -pn): letters up to the first one that takes
+# a value (Snakemake 7.21's: C O P R T U c d j q s u w; -cn is -c n, no dry run).
+is_dry_run() {
+  case $1 in --dry-run | --dryrun) return 0 ;; --*) return 1 ;; -?*) ;; *) return 1 ;; esac
+  local letters=${1#-} i c
+  for ((i = 0; i < ${#letters}; i++)); do
+    c=${letters:i:1}
+    case $c in n) return 0 ;; [COPRTUcdjqsuw]) return 1 ;; esac
+  done
+  return 1
+}
 DRY=0
 for a in "${EXTRA[@]}"; do
-  case $a in -n|--dry-run|--dryrun) DRY=1 ;; esac
+  if is_dry_run "$a"; then DRY=1; fi
 done
 PROOF=()
 if [ "$WITH_PROOF" -eq 1 ]; then
