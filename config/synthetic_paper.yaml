@@ -9,14 +9,15 @@
 # Cost: 10 runs per case to make the data, then a full calibration (about 100 runs of 60-130 s of
 # one core) and the loop (7 candidates x 2 containers x 3 pairs, then 10 runs a recalibration
 # round, at most 3) per case. First estimated at some 520 runs and 6 h of the 2-core development
-# machine; case a took 182 runs and 6.9 h of engine time (114 min per 100 runs with CI beside
-# it), so some 550 runs and 10 h for the three. Case a has run (the loop named aspect_scale,
-# fitted theta 0.300 +/- 0.017, held-out error ratio 0.073, under schema 1: docs/loop-evidence.md). Case b
-# ran again from nothing after its first folder was lost: it named size_std, recalibrated it to
-# 0.245 +/- 0.029 (the true 0.25) and cut the held-out error from 5.47 to 1.31 sd (ratio 0.24; 182
-# runs, 5.6 h of engine time, 3 h of the 2 cores; docs/evidence/full-scale-case-b). Case c has run (residual within noise, nothing added: 162 runs, 4.1 h of
-# engine time, 2 h 16 min of the 2 cores; docs/evidence/full-scale-case-c). Cases b and c judged
-# as one proof pass (prove-loop.sh --judge: docs/evidence/full-scale-proof).
+# machine; the three took 546 runs and 15.7 h of engine time (about 8.5 h of the 2 cores). Case a
+# (202 runs, 6.0 h of engine time, 3 h 10 min of the 2 cores) named aspect_scale, recalibrated it
+# to 0.337 (the true 0.3) and cut the held-out error from 6.94 to 0.61 sd (ratio 0.087;
+# docs/evidence/full-scale-case-a). Case b (182 runs, 5.6 h of engine time, 3 h of the 2 cores)
+# named size_std, recalibrated it to 0.245 +/- 0.029 (the true 0.25) and cut the held-out error
+# from 5.47 to 1.31 sd (ratio 0.24; docs/evidence/full-scale-case-b). Case c (162 runs, 4.1 h of
+# engine time, 2 h 16 min of the 2 cores) found the residual within noise and added nothing
+# (docs/evidence/full-scale-case-c). Judged as one proof (prove-loop.sh --judge), the three pass:
+# docs/evidence/full-scale-proof, docs/loop-evidence.md.
 synthetic:
   cases:
     - {name: longdan5_synthetic_a, effect: aspect_scale, theta: 0.3, static_friction: 0.3, rolling_friction: 0.05, replicates: 5}
