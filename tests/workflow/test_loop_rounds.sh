@@ -114,6 +114,13 @@ if scenario == "worse":
           and all(float(d["static_friction"]) == a2["static_friction"] for d in design2),
           "loop rounds: round 1's runs fit worse, so round 2 goes half as far from the root",
           {"added": r2["added"], "damped": r2["damped"], "stopped": r2["stopped"]})
+    # Round 2's point is a step of the line search between the root (no fit) and round 1's fit,
+    # which held mu_s at the box's bound (its se 0): mu_s's se is unknown, not 0; the others
+    # are round 1's.
+    check("static_friction_se" in a2 and a2["static_friction_se"] is None
+          and a2.get("rolling_friction_se") == 0.006 and a2.get("theta_se") == 0.12,
+          "loop rounds: the damped round's standard errors are round 1's, and unknown for the "
+          "mu_s it held at a bound", a2)
     check(s["outcome"] == "repair rejected" and s["added"] is None and s["kept_round"] is None
           and "Repair rejected" in s["verdict"] and "chi2 9, 7 against 5" in s["verdict"],
           "loop rounds: when the damped step fits worse too, the repair is rejected",
@@ -258,6 +265,27 @@ if [ $rc -eq 0 ] && [ "$found" = ok ]; then
 else
   fail "loop rounds: a run's unmeasured flank leaves a blank cell and is listed in unmeasured.json" \
     "rc=$rc: $found $(grep -m2 -i 'error' <<<"$out" | tr '\n' ' ')"
+fi
+# A damped step between two fits (as full-scale case a's round 3, between rounds 1 and 2, the
+# second of which held mu_r at its bound) takes the larger of their standard errors, and for a
+# parameter one of them held, the other's.
+found=$(/usr/bin/python3 - <<'PY' 2>&1
+import sys
+sys.path.insert(0, "workflow/scripts")
+from recalibration_chain import line_search_se
+round1 = {"added": {"static_friction_se": 0.083, "rolling_friction_se": 0.013, "theta_se": 0.028},
+          "held": []}
+round2 = {"added": {"static_friction_se": 0.011, "rolling_friction_se": 0.0, "theta_se": 0.012},
+          "held": [{"parameter": "rolling_friction", "bound": "lower", "value": 0.01}]}
+got = line_search_se([round2, round1], "aspect_scale")
+want = {"static_friction": 0.083, "rolling_friction": 0.013, "aspect_scale": 0.028}
+print("ok" if got == want else got)
+PY
+)
+if [ "$found" = ok ]; then
+  pass "loop rounds: a damped step between two fits takes the larger of their standard errors"
+else
+  fail "loop rounds: a damped step between two fits takes the larger of their standard errors" "$found"
 fi
 # One more round allowed on the same folder: only round 3 is new (the others stay, runs and all).
 printf 'results: %s/results\nloop:\n  rounds: 3\n' "$T" > "$T/rounds.yaml"

@@ -10,6 +10,9 @@ round goes) and the loop's errors (which model is the one after) read the chain 
 A round whose runs left an observable the variety measured unmeasured (a flat flank) is not
 judged: its chi^2 would be over fewer observables than its anchor's, so it counts as +inf and
 its step is never kept (run_discrepancy.py writes why).
+
+A damped round's point lies between two fits, its anchor's and round k - 1's, and is a fit of
+neither: line_search_se gives it standard errors it can honestly print.
 """
 import math
 
@@ -36,3 +39,19 @@ def last_kept(chi2):
     """The round whose model the loop ends with: the last one kept; None when none was."""
     kept = [j for j, (_, ok) in enumerate(anchors(chi2), start=1) if ok]
     return kept[-1] if kept else None
+
+
+def line_search_se(fits, effect):
+    """Standard errors of a damped round's point, {parameter: se or None}, from the rounds'
+    recalibration.json of the fits it lies between (round k - 1's and its anchor's; the root is
+    none): the larger of theirs, since the point is a step of the line search, not a fit. A
+    parameter that a fit held at a bound has no spread from it (0, as written), so that fit
+    does not count for it; one that no fit gave a spread is unknown (None), not 0."""
+    keys = {"static_friction": "static_friction_se", "rolling_friction": "rolling_friction_se",
+            effect: "theta_se"}
+    out = {}
+    for parameter, key in keys.items():
+        free = [f["added"][key] for f in fits
+                if parameter not in {h["parameter"] for h in f.get("held", [])}]
+        out[parameter] = max(free) if free else None
+    return out

@@ -149,10 +149,13 @@ def loop_section(discrepancy, before_after, summary, root_choice, roots):
             root_choice.get("why_no_sensitivities") or "no candidates were given") + "</p>")
     if s["added"]:
         a = s["added"]
+        def se(v):  # None: a damped round's parameter that no fit gave a spread
+            return "–" if v is None else f"{v:.2g}"
+
         out.append(f"<h3>Recalibrated with {html.escape(a['effect'])}</h3><p>θ = "
-                   f"{a['theta']:.4g} ± {a['theta_se']:.2g}, μs = {a['static_friction']:.4f} ± "
-                   f"{a['static_friction_se']:.2g}, μr = {a['rolling_friction']:.4f} ± "
-                   f"{a['rolling_friction_se']:.2g}"
+                   f"{a['theta']:.4g} ± {se(a['theta_se'])}, μs = {a['static_friction']:.4f} ± "
+                   f"{se(a['static_friction_se'])}, μr = {a['rolling_friction']:.4f} ± "
+                   f"{se(a['rolling_friction_se'])}"
                    + (f"; clamped: {html.escape(str(s['clamped']))}" if s["clamped"] else "")
                    + "</p>")
     rounds = s.get("rounds", [])

@@ -35,7 +35,7 @@ sys.path.insert(0, snakemake.scriptdir)
 from loop_points import LOOP_FIELDS, after_points  # noqa: E402
 from effect_strengths import strength_ranges, switches  # noqa: E402
 from provenance import Job, atomic_output, write_json  # noqa: E402
-from recalibration_chain import anchors, runs_chi_square  # noqa: E402
+from recalibration_chain import anchors, line_search_se, runs_chi_square  # noqa: E402
 
 
 def load(path):
@@ -103,15 +103,13 @@ elif cand is None or not cand.get("augmented"):
     rec["stopped"] = f"'{start['effect']}' is not identifiable at round {k - 1}'s point"
 points = []
 if rec["damped"]:
-    # Half of round k - 1's step, from the anchor; the strength's error stays round k - 1's.
+    # Half of round k - 1's step, from the anchor.
     name, here, there = start["effect"], start, point_of(k - 1)
     x1, x2 = (here["x1"] + there["x1"]) / 2, (here["x2"] + there["x2"]) / 2
     # A switch is not halved: it stays as round k - 1 had it, and mu_s, mu_r go halfway.
     theta = there["theta"] if switches(p.engine, [name]) else (here["theta"] + there["theta"]) / 2
-    se = previous["added"]
-    change = {"static_friction": {"change_se": se["static_friction_se"]},
-              "rolling_friction": {"change_se": se["rolling_friction_se"]},
-              name: {"change_se": se["theta_se"]}}
+    fits = [previous] + ([recalibrations[anchor_round - 1]] if anchor_round else [])
+    change = {q: {"change_se": se} for q, se in line_search_se(fits, name).items()}
 elif rec["stopped"] is None:
     step = cand.get("augmented_in_box") or cand["augmented"]
     change = {q["parameter"]: q for q in step["parameters"]}
