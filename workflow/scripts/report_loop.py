@@ -149,13 +149,20 @@ def loop_section(discrepancy, before_after, summary, root_choice, roots):
             root_choice.get("why_no_sensitivities") or "no candidates were given") + "</p>")
     if s["added"]:
         a = s["added"]
-        def se(v):  # None: a damped round's parameter that no fit gave a spread
-            return "–" if v is None else f"{v:.2g}"
+        kept = next((r for r in s.get("rounds", []) if r["round"] == s.get("kept_round")), {})
+        held = {h["parameter"] for h in kept.get("held", [])}
+
+        def value(parameter, key, spec):  # key: the field of `added` that holds its value
+            v, se = a[key], a[f"{key}_se"]
+            if parameter in held:  # the step stopped at a bound: its 0 is no spread, not certainty
+                return f"{v:{spec}} (held at its bound)"
+            # None: a damped round's parameter that no fit gave a spread
+            return f"{v:{spec}} ± " + ("–" if se is None else f"{se:.2g}")
 
         out.append(f"<h3>Recalibrated with {html.escape(a['effect'])}</h3><p>θ = "
-                   f"{a['theta']:.4g} ± {se(a['theta_se'])}, μs = {a['static_friction']:.4f} ± "
-                   f"{se(a['static_friction_se'])}, μr = {a['rolling_friction']:.4f} ± "
-                   f"{se(a['rolling_friction_se'])}"
+                   f"{value(a['effect'], 'theta', '.4g')}, "
+                   f"μs = {value('static_friction', 'static_friction', '.4f')}, "
+                   f"μr = {value('rolling_friction', 'rolling_friction', '.4f')}"
                    + (f"; clamped: {html.escape(str(s['clamped']))}" if s["clamped"] else "")
                    + "</p>")
     rounds = s.get("rounds", [])
