@@ -15,6 +15,7 @@
 # and round 2 is the same half step. The round's table of runs leaves the cell blank and lists
 # the flank in unmeasured.json.
 # Raising loop.rounds to 3 then must add round 3 and leave rounds 1 and 2 as they are.
+# Last, a damped round 3 anchored at a kept round 1 must take the larger se of rounds 1 and 2.
 source "$(dirname "$0")/lib.sh"
 scratch_setup
 printf 'results: %s/results\nloop:\n  rounds: 2\n' "$T" > "$T/rounds.yaml"
@@ -298,5 +299,36 @@ if [ "$remade" = "round=3 " ]; then
 else
   fail "loop rounds: raising loop.rounds adds the new round and remakes none before it" \
     "recalibrate would run for: ${remade:-nothing} $(grep -m3 'reason:' <<<"$plan" | tr '\n' ' ')"
+fi
+# A damped step whose anchor is a round, not the root: round 1's runs fit better than the
+# verification (chi^2 4 against 5), so round 2 steps on from round 1 (unbounded: its se 0.01,
+# 0.005, 0.1); round 2's runs fit worse (6 against 4), so round 3 goes half as far from round 1.
+# Its se are the larger of rounds 1's and 2's, round 1's held mu_s counting for nothing:
+# mu_s 0.01 (round 2's), mu_r 0.006 and size_std 0.12 (round 1's).
+write_inputs 6.0
+/usr/bin/python3 - "$LOOP" <<'PY'
+import json, sys
+path = f"{sys.argv[1]}/round2/discrepancy.json"
+d = json.load(open(path))
+d["chi_square"]["at_root"]["value"] = 4.0
+json.dump(d, open(path, "w"))
+PY
+printf 'results: %s/results\nloop:\n  rounds: 3\n' "$T" > "$T/rounds.yaml"
+out=$("$SNAKEMAKE" "$LOOP/round3/recalibration.json" --cores 1 --allowed-rules recalibrate \
+  --configfile config/smoke.yaml config/loop_smoke.yaml "$WORK/test.yaml" "$T/rounds.yaml" 2>&1); rc=$?
+found=$(/usr/bin/python3 - "$LOOP" <<'PY' 2>&1
+import json, sys
+r3 = json.load(open(f"{sys.argv[1]}/round3/recalibration.json"))
+a = r3["added"] or {}
+ok = ((r3["damped"] or {}).get("from_round") == 1 and a.get("static_friction_se") == 0.01
+      and a.get("rolling_friction_se") == 0.006 and a.get("theta_se") == 0.12)
+print("ok" if ok else {"damped": r3["damped"], "added": a})
+PY
+)
+if [ $rc -eq 0 ] && [ "$found" = ok ]; then
+  pass "loop rounds: a damped step anchored at round 1 takes the larger se of rounds 1 and 2"
+else
+  fail "loop rounds: a damped step anchored at round 1 takes the larger se of rounds 1 and 2" \
+    "rc=$rc: $found $(grep -m2 -i 'error' <<<"$out" | tr '\n' ' ')"
 fi
 finish
