@@ -6,7 +6,7 @@
 #   bash scripts/prove-loop.sh [--config FILE]... [--case NAME]... --status   (how far; runs nothing)
 #   bash scripts/prove-loop.sh [--config FILE]... [--case NAME]... --judge    (the proof alone)
 # The config files are merged in order over config/paper.yaml; the default is
-# config/synthetic_paper.yaml (the full scale: some 550 runs, some 10 h of a 2-core machine). A
+# config/synthetic_paper.yaml (the full scale: 546 runs, about 8.5 h of a 2-core machine). A
 # second call carries on where the first stopped. The verdicts land in
 # <results>/synthetic/proof.html and proof.json. A rebuilt engine with the same simulation digest
 # (docs/workflow.md) keeps every run made so far; a run killed midway leaves a lock that the next

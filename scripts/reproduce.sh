@@ -4,7 +4,7 @@
 #   bash scripts/reproduce.sh [--variety NAME] [--cores N] [--build-only]
 #                             [--with-proof | --proof FILE] [-- SNAKEMAKE ARGS...]   (-n: a dry run)
 # The report lands in results/<variety>/report/index.html. --with-proof first runs the loop's
-# proof on synthetic data (scripts/prove-loop.sh, full scale: some 10 h more on 2 cores,
+# proof on synthetic data (scripts/prove-loop.sh, full scale: about 8.5 h more on 2 cores,
 # resumable) and the report then shows its verdicts. --proof FILE shows a proof already made
 # (a proof.json of rule synthetic_proof, e.g. judged case by case with prove-loop.sh --judge)
 # and runs none. (It has its own option because a second --config among the Snakemake arguments
