@@ -16,16 +16,21 @@ sealed answer, proof.json), each with its manifest, or folders, kept as SOURCE i
 case's variety folder). Each file keeps its path relative to --root (default: the current
 directory, where the workflow ran), so `repose audit DEST/<SOURCE> --root DEST` checks the kept
 files against their manifests and each other, and names as MISSING only what was left out.
-DEST/EVIDENCE.md says where it came from. DEST must not exist; it is written under a temporary
+Snakemake's per-job timing files (SOURCE/benchmarks, one file per job) are packed into one archive,
+DEST/benchmarks.tar.gz, whose SHA-256 EVIDENCE.md records; `tar -xzf benchmarks.tar.gz` in DEST
+puts them back at their paths. DEST/EVIDENCE.md says where it came from. DEST must not exist; it is written under a temporary
 name and renamed, so a failure leaves nothing behind.
 """
 import argparse
 import datetime
+import gzip
+import hashlib
 import os
 import platform
 import shutil
 import subprocess
 import sys
+import tarfile
 import tempfile
 
 KEPT = (".json", ".csv", ".tsv", ".yaml", ".md", ".txt", ".png", ".html")
@@ -52,6 +57,35 @@ def kept_files(source):
         files += [os.path.relpath(os.path.join(top, n), source) for n in sorted(names)
                   if n.endswith(KEPT) and not n.startswith(".")]
     return files, runs
+
+
+def pack(tmp, rel):
+    """Packs tmp/rel (a folder) into tmp/benchmarks.tar.gz and removes it; returns the number of
+    files packed and the archive's SHA-256. Members are sorted, owned by 0 and dated 0, so the
+    same files make the same archive."""
+    folder = os.path.join(tmp, rel)
+    names = []
+    for top, dirs, files in os.walk(folder):
+        dirs.sort()
+        names += [os.path.join(top, n) for n in sorted(files)]
+    archive = os.path.join(tmp, "benchmarks.tar.gz")
+
+    def normalised(info):
+        info.uid = info.gid = 0
+        info.uname = info.gname = ""
+        info.mtime = 0
+        return info
+
+    with open(archive, "wb") as raw:
+        # mtime=0 in the gzip header too, or the archive's hash would change with the clock.
+        with gzip.GzipFile(fileobj=raw, mode="wb", mtime=0) as gz:
+            with tarfile.open(fileobj=gz, mode="w") as tar:
+                for n in names:
+                    tar.add(n, arcname=os.path.relpath(n, tmp), recursive=False,
+                            filter=normalised)
+    shutil.rmtree(folder)
+    with open(archive, "rb") as f:
+        return len(names), hashlib.sha256(f.read()).hexdigest()
 
 
 def git_commit(path):
@@ -114,6 +148,9 @@ def main():
             out = os.path.join(tmp, rel)
             os.makedirs(os.path.dirname(out), exist_ok=True)
             shutil.copy2(src, out)
+        packed = None
+        if os.path.isdir(os.path.join(tmp, source_rel, "benchmarks")):
+            packed = pack(tmp, os.path.join(source_rel, "benchmarks"))
         now = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
         with open(os.path.join(tmp, "EVIDENCE.md"), "w") as f:
             f.write(f"# Evidence kept from {os.path.abspath(a.source)}\n\n"
@@ -132,6 +169,10 @@ def main():
                     f"the kept manifests record as inputs, the engine binary, and the checkout's "
                     f"own files (data/paper, the report template) that the figures and report "
                     f"were made from.\n")
+            if packed:
+                f.write(f"\n- benchmarks.tar.gz: {source_rel}/benchmarks (Snakemake's per-job "
+                        f"timing files, {packed[0]} files) packed into one archive; sha256 "
+                        f"{packed[1]}. `tar -xzf benchmarks.tar.gz` here puts them back.\n")
         os.rename(tmp, a.dest)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)

@@ -16,7 +16,7 @@
 # made a case at a time. --judge runs rule synthetic_proof alone, on the answers and loop summaries
 # as they are: cases made a case at a time (in one results folder, or brought together from
 # several) are judged as one proof, and nothing upstream is remade, so a folder whose runs were
-# left out (docs/evidence) can be judged too. A case not made yet stops it, named.
+# left out (studies/full-scale-proof/evidence) can be judged too. A case not made yet stops it, named.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 CONFIGS=()

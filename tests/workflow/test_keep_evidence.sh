@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # scripts/keep-evidence.py on a made-up results folder, in a second: it must keep the stage
 # tables, JSON, text checks, figures and report with their manifests, leave out the run
-# directories (a directory with a run.json), meshes, logs and the experiment snapshots, add --also files and folders, keep each at its path relative to --root, say
+# directories (a directory with a run.json), meshes, logs and the experiment snapshots, pack the
+# per-job timing files into one archive (the same bytes each time, its SHA-256 recorded), add
+# --also files and folders, keep each at its path relative to --root, say
 # where it came from, and refuse a destination that exists, a missing source, a source outside
 # --root or too much to keep, leaving nothing behind.
 source "$(dirname "$0")/lib.sh"
@@ -30,13 +32,26 @@ KEEP="/usr/bin/python3 scripts/keep-evidence.py"
 
 out=$($KEEP "$S" "$T/kept" --also "$T/answers/case_c.json" --also "$T/varieties/case_c" --root "$T" 2>&1); rc=$?
 got=$(cd "$T/kept" 2>/dev/null && find . -type f | sort | tr '\n' ' ')
-want="./EVIDENCE.md ./answers/case_c.json ./answers/case_c.json.manifest.json ./results/case_c/benchmarks/loop/design.tsv ./results/case_c/checks/variety.txt ./results/case_c/figures/profile_fit.png ./results/case_c/ledger.csv ./results/case_c/loop/round1/recalibration.json ./results/case_c/loop/summary.json ./results/case_c/loop/summary.json.manifest.json ./results/case_c/report/index.html ./varieties/case_c/measured.csv "
+want="./EVIDENCE.md ./answers/case_c.json ./answers/case_c.json.manifest.json ./benchmarks.tar.gz ./results/case_c/checks/variety.txt ./results/case_c/figures/profile_fit.png ./results/case_c/ledger.csv ./results/case_c/loop/round1/recalibration.json ./results/case_c/loop/summary.json ./results/case_c/loop/summary.json.manifest.json ./results/case_c/report/index.html ./varieties/case_c/measured.csv "
 if [ $rc -eq 0 ] && [ "$got" = "$want" ] && grep -q "2 run directories left out" "$T/kept/EVIDENCE.md" \
   && grep -qF "audit $T/kept/results/case_c --root $T/kept" "$T/kept/EVIDENCE.md" \
   && cmp -s "$S/loop/summary.json" "$T/kept/results/case_c/loop/summary.json"; then
   pass "keep-evidence keeps the tables, manifests, checks, figures and report, not the runs, meshes or logs"
 else
   fail "keep-evidence keeps the tables, manifests, checks, figures and report, not the runs, meshes or logs" "rc=$rc: $out; kept: $got"
+fi
+
+sum=$(sha256sum "$T/kept/benchmarks.tar.gz" | cut -d' ' -f1)
+sleep 1; touch "$S/benchmarks/loop/design.tsv"
+out=$($KEEP "$S" "$T/again" --root "$T" 2>&1); rc=$?
+mkdir -p "$T/unpacked" && tar -xzf "$T/kept/benchmarks.tar.gz" -C "$T/unpacked"
+if [ $rc -eq 0 ] && grep -q "sha256 $sum" "$T/kept/EVIDENCE.md" \
+  && [ "$(sha256sum "$T/again/benchmarks.tar.gz" | cut -d' ' -f1)" = "$sum" ] \
+  && cmp -s "$S/benchmarks/loop/design.tsv" "$T/unpacked/results/case_c/benchmarks/loop/design.tsv"; then
+  pass "keep-evidence packs the timing files into one archive, the same bytes each time, that unpacks at their paths"
+else
+  fail "keep-evidence packs the timing files into one archive, the same bytes each time, that unpacks at their paths" \
+    "rc=$rc: $out; sha $sum; $(ls -R "$T/unpacked" | head)"
 fi
 
 out=$($KEEP "$S" "$T/kept" --root "$T" 2>&1); rc=$?
