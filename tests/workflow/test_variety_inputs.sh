@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Every file of the variety folder that a run reads is a tracked input: the smoke variety names
 # its shapes file kernels.json (not shapes.json), and an edit to it re-schedules the simulations
-# and makes `repose audit` name it; an edit to measured.csv re-schedules the solve and is named
-# by the audit. A file named outside the variety folder stops the workflow at parse time, naming
+# and makes `repose audit` name it; an edit to measured.csv re-schedules the solve, not the
+# simulations, and is named by the audit. A file named outside the variety folder stops the workflow at parse time, naming
 # variety.json and the field.
 source "$(dirname "$0")/lib.sh"
 AUDIT=${REPOSE_AUDIT:-$REPO/build/repose}
@@ -38,8 +38,7 @@ else
 fi
 restore
 
-# One measured angle changed: the solve re-runs. (So do the simulations: check_variety, which
-# every prepare job waits for, validates measured.csv too.)
+# One measured angle changed: the solve re-runs; the simulations, which do not read it, do not.
 /usr/bin/python3 - "$VDIR/measured.csv" <<'EDIT'
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
@@ -49,10 +48,13 @@ w.writeheader(); w.writerows(rows)
 EDIT
 smoke --dry-run > "$WORK/variety-measured.log" 2>&1
 n_solve=$(jobs_of solve "$WORK/variety-measured.log")
-if [ "$n_solve" -ge 1 ]; then
-  pass "an edited measured.csv re-schedules the solve"
+n_sim=$(jobs_of simulate "$WORK/variety-measured.log")
+n_prep=$(jobs_of prepare "$WORK/variety-measured.log")
+n_check=$(jobs_of check_variety "$WORK/variety-measured.log")
+if [ "$n_solve" -ge 1 ] && [ "$n_sim" -eq 0 ] && [ "$n_prep" -eq 0 ] && [ "$n_check" -eq 0 ]; then
+  pass "an edited measured.csv re-schedules the solve and no simulation"
 else
-  fail "measured edit" "expected a solve job, got $n_solve"
+  fail "measured edit" "expected a solve job and no check_variety/prepare/simulate, got solve $n_solve, check $n_check, prepare $n_prep, simulate $n_sim"
 fi
 out=$("$AUDIT" audit "$R" 2>&1); rc=$?
 [ $rc -ne 0 ] && grep -q "^STALE .*input tests/data/varieties/tiny/measured.csv changed" <<<"$out" \

@@ -232,6 +232,9 @@ VARIETY_REFS = variety_references(VARIETY_DIR)
 # Every file of the variety folder a run or an analysis reads: variety.json and the files it names.
 VARIETY_FILES = [os.path.join(VARIETY_DIR, "variety.json"), *VARIETY_REFS.values()]
 MEASURED = VARIETY_REFS["measured"]
+# What a simulation is made from: the variety less its measured data, which only the analysis
+# reads, so that a corrected measurement re-runs the solve and not the simulations.
+VARIETY_RUN_FILES = [f for f in VARIETY_FILES if f != MEASURED]
 CONTAINERS = config["design"]["containers"]
 # The engine binary is an ancient() input, tracked by content in params: an identical rebuild
 # (newer mtime, same bytes) re-runs nothing; a changed engine re-runs the jobs that call it,

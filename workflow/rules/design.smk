@@ -2,10 +2,13 @@
 
 
 # `repose variety check` validates shapes, mix and measured data; every prepare job waits for it,
-# so a broken variety stops the workflow before any simulation.
+# so a broken variety stops the workflow before any simulation. Its inputs are the files the runs
+# are made from: an edited measured.csv is checked again by the engine where the analysis reads
+# it (solve, verification, loop), which refuses a bad row naming the file and the field, and
+# does not make the simulations again.
 rule check_variety:
     input:
-        files=VARIETY_FILES,
+        files=VARIETY_RUN_FILES,
         materials=config["materials"],
         engine=ancient(ENGINE),
     output:

@@ -14,7 +14,7 @@ rule prepare:
         # then every run file must be remade anyway. (An ancient() output of a job that re-runs
         # also hides the params changes of the jobs below it from Snakemake 7.21's DAG update.)
         check=f"{R}/checks/variety.txt",
-        variety=VARIETY_FILES,
+        variety=VARIETY_RUN_FILES,
         materials=config["materials"],
         container_config=lambda wc: container_file(run_container(wc)),
         # Time step, stiffness scale, rolling model: a change there must re-run the simulations.
