@@ -328,3 +328,31 @@ def test_without_a_ledger_every_run_folder_present_counts(tree):
     made, reused = ex.simulations(r, at(0), at(10))
     assert made == {"loop/a-root1-size_std-1": (at(3).isoformat(timespec="milliseconds"), 7.0)}
     assert reused == ["runs/a-1", "runs/a-2"]
+
+
+def test_the_history_page_lists_every_experiment_and_the_last_diff(tree):
+    import experiment_history
+    a, b = two_experiments(tree)
+    path = experiment_history.write(tree["results"], "tiny")
+    assert path == os.path.join(tree["results"], "experiments", "history.html")
+    page = open(path, encoding="utf-8").read()
+    rows = page.split("<tr>")[2:]
+    assert len(rows) == 2
+    assert a["id"] in rows[0] and "first experiment" in rows[0]
+    assert b["id"] in rows[1] and "design.replicates 5-&gt;3; input shapes_10.json" in rows[1]
+    assert "(1.2500, 0.0500)" in rows[1] and "no effect" in rows[1]
+    assert f'href="{os.path.basename(b["snapshot"])}/report/index.html"' in rows[1]
+    diff = page.split("<pre>")[1].split("</pre>")[0]
+    assert diff.startswith(f"diff {a['id']} -&gt; {b['id']}")
+    assert "design.replicates: 5 -&gt; 3" in diff
+    # Rewritten in place: no temporary left beside it.
+    assert sorted(n for n in os.listdir(os.path.dirname(path)) if n.startswith(".")) == []
+
+
+def test_the_history_page_of_one_experiment_has_nothing_to_compare(tree):
+    import experiment_history
+    make_results(tree["results"])
+    invocation(tree, CONFIG, at(0), at(10))
+    page = open(experiment_history.write(tree["results"], "tiny"), encoding="utf-8").read()
+    assert page.count("<tr>") == 2 and "<pre>" not in page
+    assert "nothing to compare" in page
