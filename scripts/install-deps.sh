@@ -7,6 +7,8 @@ PKGS=(
   libssl-dev
   snakemake python3-matplotlib python3-h5py python3-numpy python3-jsonschema python3-yaml
   python3-pytest  # unit tests of the workflow's Python (tests/python)
+  python3-scipy  # the synthetic proof's tails (workflow/scripts/proof_statistics.py)
+  python3-jinja2  # the experiments' history page (workflow/scripts/experiment_history.py)
   chromium
   liggghts
   procps  # pgrep: scripts/prove-loop.sh tells a stale Snakemake lock from a live run
