@@ -75,6 +75,9 @@ fi
 # each job removes the temporaries a killed run of it left (docs/workflow.md).
 if [ $DRY -eq 0 ]; then
   bash scripts/unlock-stale.sh --config variety="$VARIETY" engine="$BUILD/repose" "${PROOF[@]}"
+  # How many simulations and about how long, from Snakemake's plan and this machine's ledger.
+  /usr/bin/python3 scripts/estimate-cost.py --cores "$CORES" --results "results/$VARIETY" -- \
+    --cores "$CORES" --config variety="$VARIETY" engine="$BUILD/repose" "${PROOF[@]}" "${EXTRA[@]}"
 fi
 # Debian's snakemake, so that its scripts run under /usr/bin/python3 with Debian's packages.
 /usr/bin/snakemake --cores "$CORES" --config variety="$VARIETY" engine="$BUILD/repose" "${PROOF[@]}" \
