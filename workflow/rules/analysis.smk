@@ -28,7 +28,6 @@ rule fit:
         fit=f"{R}/fit/{{container_name}}.json",
         fit_m=m(f"{R}/fit/{{container_name}}.json"),
     params:
-        engine=ENGINE,
         engine_sha256=ENGINE_SHA256,
         response=config["analysis"]["response"],
     log:
@@ -51,7 +50,6 @@ checkpoint solve:
         roots=f"{R}/roots.json",
         roots_m=m(f"{R}/roots.json"),
     params:
-        engine=ENGINE,
         engine_sha256=ENGINE_SHA256,
         containers=CONTAINERS,
         observable=config["analysis"]["response"],

@@ -15,9 +15,8 @@ rule check_variety:
         report=f"{R}/checks/variety.txt",
         report_m=m(f"{R}/checks/variety.txt"),
     params:
-        engine=ENGINE,
         engine_simulation_sha256=ENGINE_SIMULATION_SHA256,
-        variety_dir=VARIETY_DIR,
+        variety_dir=lambda wc, input: os.path.dirname(input.files[0]),
     log:
         f"{R}/logs/check_variety.log",
     benchmark:

@@ -63,11 +63,6 @@ rule loop_tables:
 # A quadratic surface for one measured observable over the runs where the loop's point was
 # found (the design's, or the last refinement round's window): its gradient at the point is the
 # sensitivity to mu_s, mu_r (loop.calibration_sensitivity: surfaces).
-def loop_surfaces_table(wildcards):
-    with open(checkpoints.loop_design.get().output.root) as f:
-        return f"{R}/{json.load(f)['surfaces_table']}"
-
-
 rule loop_fit:
     input:
         table=loop_surfaces_table,
@@ -76,7 +71,6 @@ rule loop_fit:
         fit=f"{LOOP}/fit/{{container_name}}/{{observable}}.json",
         fit_m=m(f"{LOOP}/fit/{{container_name}}/{{observable}}.json"),
     params:
-        engine=ENGINE,
         engine_sha256=ENGINE_SHA256,
         response=lambda wc: wc.observable,
     log:
@@ -101,7 +95,6 @@ rule discrepancy:
         discrepancy=f"{LOOP}/discrepancy.json",
         discrepancy_m=m(f"{LOOP}/discrepancy.json"),
     params:
-        engine=ENGINE,
         engine_sha256=ENGINE_SHA256,
         alpha=config["loop"]["alpha"],
         steps=config["loop"]["steps"],
@@ -118,22 +111,6 @@ rule discrepancy:
         **res("discrepancy"),
     script:
         "../scripts/run_discrepancy.py"
-
-
-def round_discrepancy_file(k):
-    """The discrepancy of the runs that round k starts from: round k - 1's, or for round 1 the
-    verification at the root."""
-    return f"{LOOP}/discrepancy.json" if k == 1 else f"{LOOP}/round{k}/discrepancy.json"
-
-
-def recalibrate_inputs(wildcards):
-    """Round 1 starts from the loop's discrepancy at the root; round k from the discrepancy of
-    round k - 1's runs, judged against the runs of every round before (which one is its anchor:
-    recalibration_chain.py)."""
-    k = int(wildcards.round)
-    return {"root": f"{LOOP}/root.json",
-            "discrepancies": [round_discrepancy_file(j) for j in range(1, k + 1)],
-            "recalibrations": [f"{LOOP}/round{j}/recalibration.json" for j in range(1, k)]}
 
 
 # Round k: the chosen effect added (round 1), or its strength and mu_s, mu_r moved by one more
@@ -155,7 +132,6 @@ checkpoint recalibrate:
         containers=CONTAINERS,
         replicates=config["loop"]["after_replicates"],
         limits=STRENGTH_LIMITS,
-        engine=ENGINE,
         engine_sha256=ENGINE_SHA256,
     log:
         f"{R}/logs/loop/round{{round}}/recalibrate.log",
@@ -188,10 +164,6 @@ rule round_runs:
         "../scripts/write_round_runs.py"
 
 
-def previous_round(wildcards):
-    return f"{LOOP}/round{int(wildcards.round) - 1}"
-
-
 # Round k >= 2: the residual of round k - 1's runs, with the chosen effect as the only
 # candidate, gives the next step. Runs that left a measured observable unmeasured are not
 # judged (run_discrepancy.py): their chi^2 would be over fewer observables than their anchor's.
@@ -211,7 +183,6 @@ rule round_discrepancy:
         sensitivity=f"{LOOP}/round{{round}}/sensitivity.csv",
         sensitivity_m=m(f"{LOOP}/round{{round}}/sensitivity.csv"),
     params:
-        engine=ENGINE,
         engine_sha256=ENGINE_SHA256,
         alpha=config["loop"]["alpha"],
         steps=config["loop"]["steps"],
@@ -226,19 +197,6 @@ rule round_discrepancy:
         **res("discrepancy"),
     script:
         "../scripts/run_discrepancy.py"
-
-
-def final_round_inputs(wildcards):
-    """Every round's recalibration (up to the one that stopped), its runs, and the discrepancy of
-    every set of runs (verification, then each round's): a round's step is kept only when its
-    runs fit the measured data better than those it started from."""
-    rounds = after_rounds()
-    return {
-        "recalibrations": [recalibration_file(k) for k in range(1, config["loop"]["rounds"] + 1)
-                           if k <= (rounds[-1] + 1 if rounds else 1)],
-        "round_runs": [f"{LOOP}/round{k}/runs.csv" for k in rounds],
-        "discrepancies": [round_discrepancy_file(k) for k in range(1, len(rounds) + 2)],
-    }
 
 
 # loop.rounds as a file that loop_errors reads: see write_loop_rounds.py for why not a param.

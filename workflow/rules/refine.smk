@@ -8,17 +8,6 @@
 REFINE = f"{R}/refine"
 
 
-def refine_plan_inputs(wildcards):
-    """Round 1 starts from the paper's root and its verification; round k from round k - 1's
-    solution and verification."""
-    k = int(wildcards.round)
-    if k == 1:
-        return {"roots": f"{R}/roots.json", "verification": f"{R}/verification.csv"}
-    return {"previous": f"{REFINE}/round{k - 1}/plan.json",
-            "solution": f"{REFINE}/round{k - 1}/solution.json",
-            "verification": f"{REFINE}/round{k - 1}/verification.csv"}
-
-
 # Round k's plan: needed or not, and if so its window and grid. refine.rounds enters only as
 # whether this round is past it, so raising it re-plans only the round that ended on it.
 checkpoint refine_plan:
@@ -47,19 +36,6 @@ checkpoint refine_plan:
         "../scripts/write_refine_plan.py"
 
 
-def refine_table_inputs(wildcards):
-    """Every run made up to round k's grid, for the runs inside its window: the design, the
-    paper's verification, every round's grid up to k and every earlier round's verification."""
-    k = int(wildcards.round)
-    files = (run_files("runs", "measurement.json", DESIGN)
-             + run_files("verify", "measurement.json", verify_design()))
-    for j in range(1, k + 1):
-        files += run_files("refine", "measurement.json", refine_grid(j))
-    for j in range(1, k):
-        files += run_files("refine", "measurement.json", refine_verification(j))
-    return {"plan": refine_plan_output(k).plan, "measurements": files}
-
-
 rule refine_table:
     input:
         unpack(refine_table_inputs),
@@ -84,7 +60,6 @@ rule refine_fit:
         fit=f"{REFINE}/round{{round}}/fit/{{container_name}}.json",
         fit_m=m(f"{REFINE}/round{{round}}/fit/{{container_name}}.json"),
     params:
-        engine=ENGINE,
         engine_sha256=ENGINE_SHA256,
         response=config["analysis"]["response"],
     log:
@@ -109,7 +84,6 @@ rule refine_solve:
         solution=f"{REFINE}/round{{round}}/solution.json",
         solution_m=m(f"{REFINE}/round{{round}}/solution.json"),
     params:
-        engine=ENGINE,
         engine_sha256=ENGINE_SHA256,
         containers=CONTAINERS,
         observable=config["analysis"]["response"],
@@ -148,15 +122,6 @@ rule refine_verification:
         **res("collect_verification"),
     script:
         "../scripts/collect_refine_verification.py"
-
-
-def calibration_inputs(wildcards):
-    rounds, last = refine_rounds()
-    return {"roots": f"{R}/roots.json", "verification": f"{R}/verification.csv",
-            "final_plan": refine_plan_output(last).plan,
-            "plans": [f"{REFINE}/round{k}/plan.json" for k in rounds],
-            "solutions": [f"{REFINE}/round{k}/solution.json" for k in rounds],
-            "verifications": [f"{REFINE}/round{k}/verification.csv" for k in rounds]}
 
 
 # The calibration the model ends with: the point, its uncertainty, its verification, every

@@ -17,12 +17,6 @@ FIGURES = {
 }
 
 
-def calibration_round_fits(wildcards):
-    """Every refinement round's local surfaces, round by round, containers in config order."""
-    rounds, _ = refine_rounds()
-    return [f"{REFINE}/round{k}/fit/{c}.json" for k in rounds for c in CONTAINERS]
-
-
 rule figure_calibration:
     input:
         calibration=f"{R}/calibration.json",
@@ -179,7 +173,6 @@ rule report:
         html=f"{R}/report/index.html",
         html_m=m(f"{R}/report/index.html"),
     params:
-        engine=ENGINE,
         engine_sha256=ENGINE_SHA256,
         figure_numbers=FIGURES,
         containers=CONTAINERS,

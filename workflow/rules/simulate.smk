@@ -3,11 +3,6 @@
 # (stage "loop") and the runs of the recalibrated model (stage "after") alike.
 
 
-def prepare_sets(wildcards):
-    sets = config["prepare"]["set"]
-    return sets.get("all", []) + sets.get(run_container(wildcards), [])
-
-
 rule prepare:
     input:
         # Not ancient(): the check re-runs only when the variety, materials or engine change, and
@@ -28,9 +23,8 @@ rule prepare:
         run=f"{R}/{{stage}}/{{run_id}}/run.json",
         run_m=m(f"{R}/{{stage}}/{{run_id}}/run.json"),
     params:
-        engine=ENGINE,
         engine_simulation_sha256=ENGINE_SIMULATION_SHA256,
-        variety_dir=VARIETY_DIR,
+        variety_dir=lambda wc, input: os.path.dirname(input.variety[0]),
         static_friction=lambda wc: point(wc)["static_friction"],
         rolling_friction=lambda wc: point(wc)["rolling_friction"],
         seed=lambda wc: point(wc)["seed"],
@@ -56,7 +50,6 @@ rule simulate:
         result=f"{R}/{{stage}}/{{run_id}}/result.h5",
         result_m=m(f"{R}/{{stage}}/{{run_id}}/result.h5"),
     params:
-        engine=ENGINE,
         engine_simulation_sha256=ENGINE_SIMULATION_SHA256,
     threads: config["simulation"]["threads"]
     log:
@@ -78,7 +71,6 @@ rule measure:
         measurement=f"{R}/{{stage}}/{{run_id}}/measurement.json",
         measurement_m=m(f"{R}/{{stage}}/{{run_id}}/measurement.json"),
     params:
-        engine=ENGINE,
         engine_measurement_sha256=ENGINE_MEASUREMENT_SHA256,
         # A loop probe or a recalibrated model is a model the calibration never saw: a flank it
         # leaves flat is left out (docs/measurement.md, --partial). repose discrepancy accounts

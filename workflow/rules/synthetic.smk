@@ -30,7 +30,7 @@ rule synthetic_variety:
         case=lambda wc: wc.case,
         runs=lambda wc: [{k: p[k] for k in ("run_id", "container", "replicate")}
                          for p in synthetic_points(wc.case)],
-        base_variety_dir=VARIETY_DIR,
+        base_variety_dir=lambda wc, input: os.path.dirname(input.variety[0]),
         observables=lambda wc: config["synthetic"]["observables"],
         noise=lambda wc: config["synthetic"]["noise"],
     log:
@@ -98,6 +98,8 @@ if SYNTHETIC_CASES:
 else:
 
     rule synthetic_proof:
+        log:
+            f"{SYN_DIR}/logs/proof.log",
         run:
             raise WorkflowError("rule synthetic_proof judges the cases of config 'synthetic.cases', "
                                 "and the config has none: merge a synthetic config, e.g. "

@@ -47,16 +47,6 @@ rule collect_verification:
 
 
 # Every simulation of this variety (design, verification, loop): parameters, engine, cost, results.
-def all_runs(name):
-    def inputs(wildcards):
-        rounds, _ = refine_rounds()
-        refine = [q for k in rounds for q in refine_grid(k) + refine_verification(k)]
-        return (run_files("runs", name, DESIGN) + run_files("verify", name, verify_design())
-                + run_files("refine", name, refine)
-                + run_files("loop", name, loop_design()) + run_files("after", name, all_after_points()))
-    return inputs
-
-
 rule ledger:
     input:
         design=f"{R}/design.csv",

@@ -8,7 +8,7 @@ from provenance import Job, atomic_output  # noqa: E402
 
 job = Job(snakemake)
 p = snakemake.params
-cmd = [p.engine, "variety", "check", p.variety_dir, "--materials", snakemake.input.materials]
+cmd = [snakemake.input.engine, "variety", "check", p.variety_dir, "--materials", snakemake.input.materials]
 job.log(" ".join(cmd))
 r = subprocess.run(cmd, capture_output=True, text=True)
 job.log.f.write(r.stdout + r.stderr)

@@ -5,7 +5,7 @@ sys.path.insert(0, snakemake.scriptdir)
 from provenance import Job  # noqa: E402
 
 job = Job(snakemake)
-job.log.run([snakemake.params.engine, "fit", "--table", snakemake.input.table, "--container",
+job.log.run([snakemake.input.engine, "fit", "--table", snakemake.input.table, "--container",
              snakemake.wildcards.container_name, "--response", snakemake.params.response,
              "--out", snakemake.output.fit])
 job.finish()

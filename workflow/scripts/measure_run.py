@@ -6,7 +6,7 @@ sys.path.insert(0, snakemake.scriptdir)
 from provenance import Job  # noqa: E402
 
 job = Job(snakemake)
-job.log.run([snakemake.params.engine, "measure", snakemake.input.result, "--config",
+job.log.run([snakemake.input.engine, "measure", snakemake.input.result, "--config",
              snakemake.input.container_config, "--out", snakemake.output.measurement]
             + (["--partial"] if snakemake.params.partial else []))
 job.finish()

@@ -19,7 +19,7 @@ if mu_s is None:
     else:
         mu_s, mu_r = source["calibration"]["x1"], source["calibration"]["x2"]
     job.log(f"point ({mu_s!r}, {mu_r!r}) from {i.point_source}")
-cmd = [p.engine, "prepare", "--variety", p.variety_dir, "--container", i.container_config,
+cmd = [snakemake.input.engine, "prepare", "--variety", p.variety_dir, "--container", i.container_config,
        "--materials", i.materials, "--engine", i.engine_defaults,
        "--static-friction", repr(float(mu_s)), "--rolling-friction", repr(float(mu_r)),
        "--seed", str(p.seed), "--out", snakemake.output.run]

@@ -240,7 +240,7 @@ class Job:
                 raise SystemExit(f"workflow bug: rule {smk.rule} output {a} has no declared manifest")
         artefacts += [p for p in side_files if os.path.exists(p)]
         params = _plain(dict(smk.params.items()))
-        engine = smk.params.get("engine") if hasattr(smk.params, "get") else None
+        engine = smk.input.get("engine") if hasattr(smk.input, "get") else None
         ident = engine_identity(engine) if engine else None
         # A job that tracks the engine's simulation or measurement hash is kept across rebuilds
         # that change only other code: its binary is recorded under "engine" (sha256 and the

@@ -203,7 +203,7 @@ rows = [[r, len(per_rule[r]), fmt(sum(per_rule[r]), 1), fmt(statistics.fmean(per
 rows.append(["all", sum(len(v) for v in per_rule.values()), fmt(sum(sum(v) for v in per_rule.values()), 1), "", ""])
 timings = table(["rule", "jobs", "total s", "mean s", "max s"], rows)
 
-eng = engine_identity(p.engine)
+eng = engine_identity(snakemake.input.engine)
 try:
     commit = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, check=True).stdout.strip()
     dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], capture_output=True,

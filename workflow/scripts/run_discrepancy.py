@@ -68,7 +68,7 @@ if "previous" in i.keys():
         job.log(why)
         job.finish()
         sys.exit(0)
-cmd = [p.engine, "discrepancy", "--measured", i.measured, "--verification", i.verify,
+cmd = [snakemake.input.engine, "discrepancy", "--measured", i.measured, "--verification", i.verify,
        "--root", f"{point[0]!r},{point[1]!r}", "--alpha", repr(p.alpha),
        "--out", snakemake.output.discrepancy]
 with open(sensitivity) as f:
@@ -97,13 +97,13 @@ else:
         with open(sensitivity) as f:
             names = sorted({r[0] for r in list(csv.reader(f))[1:]}
                            - {"base", "static_friction", "rolling_friction"})
-        for name, bounds in strength_ranges(p.engine, names, p.limits, snakemake.rule).items():
+        for name, bounds in strength_ranges(snakemake.input.engine, names, p.limits, snakemake.rule).items():
             option = range_option(name, bounds)
             if option:
                 cmd += ["--strength-range", option]
                 if "previous" in i.keys() and name == added["effect"]:
                     cmd += ["--strength", f"{name}={added['theta']!r}"]
-                if name in switches(p.engine, [name]):
+                if name in switches(snakemake.input.engine, [name]):
                     cmd += ["--switch", name]
         # The loop's choice of effect (a round's discrepancy keeps round 1's effect).
         if getattr(p, "choice", "unbounded") == "in_box":

@@ -17,7 +17,7 @@ for name in sorted(os.listdir(out_dir)):
     if re.fullmatch(r"\..+\.tmp\.[0-9]+", name):
         os.remove(os.path.join(out_dir, name))
         job.log(f"removed {name}, left by an earlier job that did not finish")
-job.log.run([snakemake.params.engine, "simulate", snakemake.input.run, "--out", out_dir,
+job.log.run([snakemake.input.engine, "simulate", snakemake.input.run, "--out", out_dir,
              "--threads", str(snakemake.threads)])
 with open(snakemake.input.run) as f:
     seed = json.load(f).get("seed")

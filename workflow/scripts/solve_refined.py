@@ -10,7 +10,7 @@ job = Job(snakemake)
 p = snakemake.params
 with open(snakemake.input.plan) as f:
     window = ",".join(repr(float(v)) for v in json.load(f)["window"])
-cmd = [p.engine, "solve"]
+cmd = [snakemake.input.engine, "solve"]
 for name, fit in zip(p.containers, snakemake.input.fits):
     cmd += ["--fit", f"{name}={fit}"]
 cmd += ["--measured", snakemake.input.measured, "--observable", p.observable,

@@ -6,7 +6,7 @@ from provenance import Job  # noqa: E402
 
 job = Job(snakemake)
 p = snakemake.params
-cmd = [p.engine, "solve"]
+cmd = [snakemake.input.engine, "solve"]
 for name, fit in zip(p.containers, snakemake.input.fits):
     cmd += ["--fit", f"{name}={fit}"]
 cmd += ["--measured", snakemake.input.measured, "--observable", p.observable,

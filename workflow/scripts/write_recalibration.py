@@ -107,7 +107,7 @@ if rec["damped"]:
     name, here, there = start["effect"], start, point_of(k - 1)
     x1, x2 = (here["x1"] + there["x1"]) / 2, (here["x2"] + there["x2"]) / 2
     # A switch is not halved: it stays as round k - 1 had it, and mu_s, mu_r go halfway.
-    theta = there["theta"] if switches(p.engine, [name]) else (here["theta"] + there["theta"]) / 2
+    theta = there["theta"] if switches(snakemake.input.engine, [name]) else (here["theta"] + there["theta"]) / 2
     fits = [previous] + ([recalibrations[anchor_round - 1]] if anchor_round else [])
     change = {q: {"change_se": se} for q, se in line_search_se(fits, name).items()}
 elif rec["stopped"] is None:
@@ -137,8 +137,8 @@ elif rec["stopped"] is None:
     x2 = start["x2"] + change["rolling_friction"]["change"]
     theta = start["theta"] + change[name]["change"]
 if rec["stopped"] is None:
-    lo, hi = strength_ranges(p.engine, [name], p.limits, "recalibrate")[name]
-    if switches(p.engine, [name]):  # on or off; a step held in the box has set it already
+    lo, hi = strength_ranges(snakemake.input.engine, [name], p.limits, "recalibrate")[name]
+    if switches(snakemake.input.engine, [name]):  # on or off; a step held in the box has set it already
         theta = hi if theta >= (lo + hi) / 2 else lo
     for label, value, bound, clamp in (("static_friction", x1, 0.0, max),
                                        ("rolling_friction", x2, 0.0, max),
