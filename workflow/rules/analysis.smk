@@ -28,7 +28,7 @@ rule fit:
         fit=f"{R}/fit/{{container_name}}.json",
         fit_m=m(f"{R}/fit/{{container_name}}.json"),
     params:
-        engine_sha256=ENGINE_SHA256,
+        engine_sha256=engine_sha256,
         response=config["analysis"]["response"],
     log:
         f"{R}/logs/fit/{{container_name}}.log",
@@ -50,7 +50,7 @@ checkpoint solve:
         roots=f"{R}/roots.json",
         roots_m=m(f"{R}/roots.json"),
     params:
-        engine_sha256=ENGINE_SHA256,
+        engine_sha256=engine_sha256,
         containers=CONTAINERS,
         observable=config["analysis"]["response"],
         admissible_x1_max=config["analysis"]["admissible_static_friction_max"],

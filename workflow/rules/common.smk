@@ -156,9 +156,6 @@ def check_inputs():
         if schema != "repose.synthetic_proof/2":
             config_error(["synthetic_proof"], f"{proof} is not a proof of rule synthetic_proof "
                          f"(schema {schema!r}, expected 'repose.synthetic_proof/2')")
-    if not os.path.exists(config["engine"]):
-        config_error(["engine"], f"{config['engine']} does not exist: build it first "
-                                 "(cmake -S . -B build && cmake --build build)")
 
 
 def variety_dir():
@@ -244,12 +241,42 @@ CONTAINERS = config["design"]["containers"]
 # and the toolchain; measure tracks the measurement hash (the same with the measurement's code).
 # So a change to the fit, the loop's statistics or the slice method re-runs no simulation.
 ENGINE = config["engine"]
-ENGINE_SHA256 = sha256_of(ENGINE)
-ENGINE_SIMULATION_SHA256 = engine_version_fields(ENGINE)["simulation_sha256"]
-ENGINE_MEASUREMENT_SHA256 = engine_version_fields(ENGINE)["measurement_sha256"]
-if "unknown" in (ENGINE_SIMULATION_SHA256, ENGINE_MEASUREMENT_SHA256):
-    config_error(["engine"], f"{ENGINE}: `repose version` names no simulation or measurement "
-                 "hash; rebuild the engine from this checkout")
+_ENGINE_IDENTITY = {}
+if not os.path.exists(ENGINE):
+    # Not an error here: a lint or a look at the plan needs no engine; the jobs that run it
+    # stop on it as a missing input.
+    print(f"repose: the engine {ENGINE} does not exist: build it first "
+          "(cmake -S . -B build && cmake --build build)", file=sys.stderr)
+
+
+def engine_identity():
+    """The engine binary's SHA-256 and `repose version`'s fields, read once, when the first job's
+    params are evaluated: nothing runs at parse time, so `snakemake --lint` reads a checkout whose
+    engine is not built yet."""
+    if not _ENGINE_IDENTITY:
+        if not os.path.exists(ENGINE):
+            config_error(["engine"], f"{ENGINE} does not exist: build it first "
+                                     "(cmake -S . -B build && cmake --build build)")
+        fields = engine_version_fields(ENGINE)
+        if "unknown" in (fields["simulation_sha256"], fields["measurement_sha256"]):
+            config_error(["engine"], f"{ENGINE}: `repose version` names no simulation or "
+                         "measurement hash; rebuild the engine from this checkout")
+        _ENGINE_IDENTITY.update(path=ENGINE, sha256=sha256_of(ENGINE), **fields)
+    return _ENGINE_IDENTITY
+
+
+# The params rules track the engine by (functions of the wildcards, as Snakemake calls them).
+def engine_sha256(wildcards):
+    return engine_identity()["sha256"]
+
+
+def engine_simulation_sha256(wildcards):
+    return engine_identity()["simulation_sha256"]
+
+
+def engine_measurement_sha256(wildcards):
+    return engine_identity()["measurement_sha256"]
+
 DESIGN = design_points(config["variety"], config["design"])
 # The design's range [a1, b1, a2, b2] for (mu_s, mu_r), where the surfaces were fitted; and the
 # same as the command line's "a1,b1,a2,b2".

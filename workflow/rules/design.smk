@@ -15,7 +15,7 @@ rule check_variety:
         report=f"{R}/checks/variety.txt",
         report_m=m(f"{R}/checks/variety.txt"),
     params:
-        engine_simulation_sha256=ENGINE_SIMULATION_SHA256,
+        engine_simulation_sha256=engine_simulation_sha256,
         variety_dir=lambda wc, input: os.path.dirname(input.files[0]),
     log:
         f"{R}/logs/check_variety.log",

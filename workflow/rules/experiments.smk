@@ -23,7 +23,7 @@ onstart:
     try:
         EXPERIMENT["id"] = experiments.on_start(
             R, config, sys.argv, VARIETY_DIR, experiment_inputs(),
-            {"path": ENGINE, "sha256": ENGINE_SHA256, **engine_version_fields(ENGINE)},
+            dict(engine_identity()),
             os.path.join(workflow.basedir, ".."))
     except (experiments.RegistryError, OSError) as e:
         experiment_failed(e)

@@ -71,7 +71,7 @@ rule loop_fit:
         fit=f"{LOOP}/fit/{{container_name}}/{{observable}}.json",
         fit_m=m(f"{LOOP}/fit/{{container_name}}/{{observable}}.json"),
     params:
-        engine_sha256=ENGINE_SHA256,
+        engine_sha256=engine_sha256,
         response=lambda wc: wc.observable,
     log:
         f"{R}/logs/loop/fit/{{container_name}}/{{observable}}.log",
@@ -95,7 +95,7 @@ rule discrepancy:
         discrepancy=f"{LOOP}/discrepancy.json",
         discrepancy_m=m(f"{LOOP}/discrepancy.json"),
     params:
-        engine_sha256=ENGINE_SHA256,
+        engine_sha256=engine_sha256,
         alpha=config["loop"]["alpha"],
         steps=config["loop"]["steps"],
         base_refit=config["loop"]["base_refit"],
@@ -132,7 +132,7 @@ checkpoint recalibrate:
         containers=CONTAINERS,
         replicates=config["loop"]["after_replicates"],
         limits=STRENGTH_LIMITS,
-        engine_sha256=ENGINE_SHA256,
+        engine_sha256=engine_sha256,
     log:
         f"{R}/logs/loop/round{{round}}/recalibrate.log",
     benchmark:
@@ -183,7 +183,7 @@ rule round_discrepancy:
         sensitivity=f"{LOOP}/round{{round}}/sensitivity.csv",
         sensitivity_m=m(f"{LOOP}/round{{round}}/sensitivity.csv"),
     params:
-        engine_sha256=ENGINE_SHA256,
+        engine_sha256=engine_sha256,
         alpha=config["loop"]["alpha"],
         steps=config["loop"]["steps"],
         step_box=config["loop"]["step_box"],

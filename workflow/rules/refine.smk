@@ -60,7 +60,7 @@ rule refine_fit:
         fit=f"{REFINE}/round{{round}}/fit/{{container_name}}.json",
         fit_m=m(f"{REFINE}/round{{round}}/fit/{{container_name}}.json"),
     params:
-        engine_sha256=ENGINE_SHA256,
+        engine_sha256=engine_sha256,
         response=config["analysis"]["response"],
     log:
         f"{R}/logs/refine/round{{round}}/fit/{{container_name}}.log",
@@ -84,7 +84,7 @@ rule refine_solve:
         solution=f"{REFINE}/round{{round}}/solution.json",
         solution_m=m(f"{REFINE}/round{{round}}/solution.json"),
     params:
-        engine_sha256=ENGINE_SHA256,
+        engine_sha256=engine_sha256,
         containers=CONTAINERS,
         observable=config["analysis"]["response"],
         admissible_x1_max=config["analysis"]["admissible_static_friction_max"],

@@ -173,7 +173,7 @@ rule report:
         html=f"{R}/report/index.html",
         html_m=m(f"{R}/report/index.html"),
     params:
-        engine_sha256=ENGINE_SHA256,
+        engine_sha256=engine_sha256,
         figure_numbers=FIGURES,
         containers=CONTAINERS,
         response=config["analysis"]["response"],

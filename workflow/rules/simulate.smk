@@ -23,7 +23,7 @@ rule prepare:
         run=f"{R}/{{stage}}/{{run_id}}/run.json",
         run_m=m(f"{R}/{{stage}}/{{run_id}}/run.json"),
     params:
-        engine_simulation_sha256=ENGINE_SIMULATION_SHA256,
+        engine_simulation_sha256=engine_simulation_sha256,
         variety_dir=lambda wc, input: os.path.dirname(input.variety[0]),
         static_friction=lambda wc: point(wc)["static_friction"],
         rolling_friction=lambda wc: point(wc)["rolling_friction"],
@@ -50,7 +50,7 @@ rule simulate:
         result=f"{R}/{{stage}}/{{run_id}}/result.h5",
         result_m=m(f"{R}/{{stage}}/{{run_id}}/result.h5"),
     params:
-        engine_simulation_sha256=ENGINE_SIMULATION_SHA256,
+        engine_simulation_sha256=engine_simulation_sha256,
     threads: config["simulation"]["threads"]
     log:
         f"{R}/logs/simulate/{{stage}}/{{run_id}}.log",
@@ -71,7 +71,7 @@ rule measure:
         measurement=f"{R}/{{stage}}/{{run_id}}/measurement.json",
         measurement_m=m(f"{R}/{{stage}}/{{run_id}}/measurement.json"),
     params:
-        engine_measurement_sha256=ENGINE_MEASUREMENT_SHA256,
+        engine_measurement_sha256=engine_measurement_sha256,
         # A loop probe or a recalibrated model is a model the calibration never saw: a flank it
         # leaves flat is left out (docs/measurement.md, --partial). repose discrepancy accounts
         # for a probe's blank cell; a round with one is not judged, and so not kept.
