@@ -11,9 +11,11 @@ another (the second round's runs kept the first method's points: docs/workflow.m
 id must never name two points.
 
 The seed is a pure function of what the run is:
-    seed = first 31 bits of SHA-256("<variety>|<container>|<mu_s:.6f>|<mu_r:.6f>|<replicate>")
-so adding replicates or levels never changes an existing run's seed, and two runs share a seed
-only if they are the same run.
+    seed = the first 4 bytes of SHA-256("<variety>|<container>|<mu_s:.6f>|<mu_r:.6f>|<replicate>"),
+           read big-endian, with the top bit cleared (0 <= seed < 2**31)
+so adding replicates or levels never changes an existing run's seed, and two design runs share
+a seed only if they are the same run (a loop's sensitivity runs share the seed of the
+verification run they pair with, on purpose: loop_points.py).
 """
 import hashlib
 import json
