@@ -189,3 +189,9 @@ def test_a_missing_or_unreadable_run_json_stops(tmp_path, content):
     path = run_folder(tmp_path, content)
     with pytest.raises(SystemExit, match=r"^round_runs: .*run\.json: not readable JSON"):
         dp.made_as_designed(POINT, path, "round_runs")
+
+
+def test_a_run_json_that_is_not_an_object_stops_naming_it(tmp_path):
+    path = run_folder(tmp_path, json.dumps([1234]))
+    with pytest.raises(SystemExit, match=r"^measure: .*run\.json: expected a JSON object, found list"):
+        dp.made_as_designed(POINT, path, "measure")

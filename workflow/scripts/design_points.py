@@ -84,10 +84,14 @@ def made_as_designed(point, measurement_path, rule):
     run_file = os.path.join(os.path.dirname(measurement_path), "run.json")
     try:
         with open(run_file) as f:
-            seed = json.load(f).get("seed")
+            run = json.load(f)
     except (OSError, ValueError) as e:
         raise SystemExit(f"{rule}: {run_file}: not readable JSON ({e}): remove the run's folder "
                          "and run the workflow again")
+    if not isinstance(run, dict):
+        raise SystemExit(f"{rule}: {run_file}: expected a JSON object, found "
+                         f"{type(run).__name__}: remove the run's folder and run the workflow again")
+    seed = run.get("seed")
     if seed != int(point["seed"]):
         raise SystemExit(f"{rule}: {run_file}: field 'seed': {seed}, but the design gives run "
                          f"{point['run_id']} seed {point['seed']}: a stale run; remove its "
