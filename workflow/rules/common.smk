@@ -550,6 +550,13 @@ def figure_runs(factor):
     return out
 
 
+def heap_runs():
+    """The runs the heap figure draws: replicate 1 of the held design point, per container."""
+    fig = config["figures"]
+    return [pick_run(c, fig["fixed_static_friction"], fig["fixed_rolling_friction"])
+            for c in CONTAINERS]
+
+
 def profile_run():
     rid = config["figures"]["profile_run"]
     if rid:

@@ -14,6 +14,7 @@ FIGURES = {
     "profile_fit": "",
     "loop_residuals": "",
     "calibration_path": "",
+    "heaps": "",
 }
 
 
@@ -83,6 +84,25 @@ rule figure_timeseries:
         **res("figures"),
     script:
         "../scripts/plot_timeseries.py"
+
+
+# The final heap of one run per container, at true scale (the design point Figs. 13-17 hold fixed).
+rule figure_heaps:
+    input:
+        results=lambda wc: run_files("runs", "result.h5", heap_runs()),
+    output:
+        figure=f"{R}/figures/heaps.png",
+        figure_m=m(f"{R}/figures/heaps.png"),
+    params:
+        runs=lambda wc: heap_runs(),
+    log:
+        f"{R}/logs/figures/heaps.log",
+    benchmark:
+        f"{R}/benchmarks/figures/heaps.tsv"
+    resources:
+        **res("figures"),
+    script:
+        "../scripts/plot_heaps.py"
 
 
 rule figure_angle_factors:
