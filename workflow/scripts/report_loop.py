@@ -94,7 +94,9 @@ def loop_section(discrepancy, before_after, summary, root_choice, roots):
                 "no root group was admissible inside the design box: the admissible point of the "
                 "box where the fitted surfaces come closest to the measured angles")
     held = root_choice.get("held", [])
-    if held:
+    if held and root_choice.get("held_why", "").startswith("the two angles fix one combination"):
+        what += "; " + html.escape(root_choice["held_why"]) + ", not refitted"
+    elif held:
         names = {"static_friction": "μs", "rolling_friction": "μr"}
         what += ("; " + ", ".join(names[h] for h in held) + " held at the admissible region's "
                  "bound, not refitted, which leaves the calibrated angles a degree of freedom each")

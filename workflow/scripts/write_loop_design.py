@@ -10,8 +10,8 @@ are those fitted where the point was found: the design's, or the last round's lo
 Sensitivity runs are only worth making when the data can reject the calibrated model: when the
 measured data hold more (container, observable) pairs than there are calibration parameters, or,
 with only the two calibrated angles, when the bounded calibration did not verify and a bound of
-the admissible region holds it (then the two angles have a degree of freedom left:
-docs/analysis.md). Otherwise the calibration absorbs every residual and `repose discrepancy`
+the admissible region holds it, or it was rejected at an interior point where the surfaces'
+gradients are parallel (then the two angles have a degree of freedom left: docs/analysis.md). Otherwise the calibration absorbs every residual and `repose discrepancy`
 says "untestable" without them."""
 import csv
 import json
@@ -59,12 +59,30 @@ held = [name for name, side, own in zip(["static_friction", "rolling_friction"],
                                         test.get("at_bound", ["none", "none"]),
                                         test.get("bound_admissible", [False, False]))
         if side != "none" and own]
+# With both parameters free, an inexact bounded minimum lies where the two surfaces' gradients
+# are parallel (the calibration test's one degree of freedom): the two angles fix one combination
+# of mu_s, mu_r and leave the other to the surfaces' noise. The loop then holds the parameter the
+# angles determine least (the larger standard error for the window's width) at its calibrated
+# value, so that the residual keeps the degree of freedom the calibration was rejected on.
+parallel = (not held and bool(test) and not test["exact"] and test.get("rejected")
+            and test.get("free_parameters") == 2 and test.get("dof") == 1)
+held_why = "a bound of the admissible region holds it" if held else ""
+if parallel and len(measured_pairs) == len(p.steps) and not final["verified"]:
+    se = final.get("standard_errors") or [None, None]
+    widths = [window[1] - window[0], window[3] - window[2]]
+    if all(isinstance(v, (int, float)) for v in se):
+        k_held = max(range(2), key=lambda k: se[k] / widths[k])
+        held = [["static_friction", "rolling_friction"][k_held]]
+        held_why = (f"the two angles fix one combination of mu_s, mu_r (parallel gradients, "
+                    f"chi^2 {test['chi_square']:.3g} on 1 dof); {held[0]}, the one they determine "
+                    f"least (standard error {se[k_held]:.3g} for a window {widths[k_held]:.3g} "
+                    f"wide), is held at its calibrated value")
 two_angles_reject = (len(measured_pairs) == len(p.steps) and not final["verified"]
                      and bool(test) and not test["exact"] and bool(held))
 testable = len(measured_pairs) > len(p.steps) or two_angles_reject
 root = {"group": group, "label": label, "stage": stage, "x1": x[0], "x2": x[1], "kind": kind,
         "inside_design_box": inside, "box": window, "surfaces_table": surfaces,
-        "held": held if testable else [],
+        "held": held if testable else [], "held_why": held_why if testable else "",
         "verification_runs": [{k2: q[k2] for k2 in ("run_id", "stage", "container", "replicate",
                                                    "seed")} for q in runs],
         "measured_pairs": [list(pair) for pair in measured_pairs],
