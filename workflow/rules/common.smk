@@ -18,7 +18,7 @@ sys.path.insert(0, os.path.join(workflow.basedir, "scripts"))
 from design_points import design_points, verify_points  # noqa: E402
 from loop_points import read_points  # noqa: E402
 import refine_points  # noqa: E402
-from provenance import engine_version_fields  # noqa: E402
+import provenance  # noqa: E402
 
 SCHEMA = os.path.join(workflow.basedir, "schemas", "config.schema.yaml")
 MANIFEST = ".manifest.json"
@@ -257,11 +257,11 @@ def engine_identity():
         if not os.path.exists(ENGINE):
             config_error(["engine"], f"{ENGINE} does not exist: build it first "
                                      "(cmake -S . -B build && cmake --build build)")
-        fields = engine_version_fields(ENGINE)
-        if "unknown" in (fields["simulation_sha256"], fields["measurement_sha256"]):
+        ident = provenance.engine_identity(ENGINE)  # path, sha256, `repose version`'s fields
+        if "unknown" in (ident["simulation_sha256"], ident["measurement_sha256"]):
             config_error(["engine"], f"{ENGINE}: `repose version` names no simulation or "
                          "measurement hash; rebuild the engine from this checkout")
-        _ENGINE_IDENTITY.update(path=ENGINE, sha256=sha256_of(ENGINE), **fields)
+        _ENGINE_IDENTITY.update(ident)
     return _ENGINE_IDENTITY
 
 
