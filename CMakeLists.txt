@@ -20,6 +20,9 @@ find_package(GSL REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 # SHA-256 for `repose audit` (libssl-dev's EVP): a vetted digest, not a hand-written one.
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+# The command line (libcli11-dev): a maintained parser gives --opt=value, options in any order and
+# generated help, which a hand-written one would have to grow one case at a time.
+find_package(CLI11 2 REQUIRED CONFIG)
 
 # Sources are globbed so that adding a contact sub-model or an analysis step is adding a file.
 file(GLOB_RECURSE REPOSE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/engine/src/*.cpp)
@@ -68,7 +71,7 @@ endif()
 
 file(GLOB REPOSE_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/engine/app/*.cpp)
 add_executable(repose ${REPOSE_APP_SOURCES})
-target_link_libraries(repose PRIVATE repose_core)
+target_link_libraries(repose PRIVATE repose_core CLI11::CLI11)
 target_include_directories(repose PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 # repose experiments forwards to scripts/experiments.py of this checkout.
 target_compile_definitions(repose PRIVATE REPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

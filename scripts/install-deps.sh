@@ -5,6 +5,7 @@ PKGS=(
   build-essential cmake pkg-config
   libeigen3-dev libhdf5-dev libfmt-dev libspdlog-dev nlohmann-json3-dev libgsl-dev catch2
   libssl-dev
+  libcli11-dev  # the command line's parser (engine/app/command_line.cpp)
   snakemake python3-matplotlib python3-h5py python3-numpy python3-jsonschema python3-yaml
   python3-pytest  # unit tests of the workflow's Python (tests/python)
   python3-scipy  # the synthetic proof's tails (workflow/scripts/proof_statistics.py)

@@ -4,13 +4,12 @@
 #include <map>
 
 #include "command.hpp"
-#include "options.hpp"
+#include "command_line.hpp"
 #include "repose/audit/audit.hpp"
 
 namespace {
 
-constexpr const char* kHelp =
-    "usage: repose audit DIR [--root ROOT]\n\n"
+constexpr const char* kAbout =
     "Re-hashes every artefact below DIR (e.g. results/longdan5) and checks each manifest\n"
     "(X.manifest.json beside artefact X) against the artefact and against every input it records.\n"
     "Relative input paths are resolved against ROOT (default: the current directory, where the\n"
@@ -29,12 +28,12 @@ constexpr const char* kHelp =
     "arguments.\n";
 
 int audit(const std::vector<std::string>& args) {
-  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-    fmt::print("{}", kHelp);
-    return args.empty() ? 2 : 0;
-  }
-  const repose::app::Options opt({args.begin() + 1, args.end()}, {"root"}, {});
-  const auto report = repose::audit::audit_tree(args[0], opt.get_or("root", "."));
+  repose::app::CommandLine opt("repose audit", kAbout);
+  opt.positional("DIR", "the results tree to check (e.g. results/longdan5)");
+  opt.option("root", "ROOT", "folder relative input paths are resolved against (default .)");
+  if (const auto rc = opt.parse(args)) return *rc;
+  const std::string dir = opt.required("DIR");
+  const auto report = repose::audit::audit_tree(dir, opt.get_or("root", "."));
   std::map<std::string, int> counts;
   for (const auto& f : report.findings) {
     fmt::print("{:<10} {}: {}\n", repose::audit::kind_name(f.kind), f.path, f.detail);
@@ -44,7 +43,7 @@ int audit(const std::vector<std::string>& args) {
   for (const auto& [k, n] : counts)
     summary += fmt::format("{}{} {}", summary.empty() ? "" : ", ", n, k);
   const bool only_temporaries = report.clean() && !report.findings.empty();
-  fmt::print("audit {}: {} manifests, {} inputs checked: {}\n", args[0], report.manifests,
+  fmt::print("audit {}: {} manifests, {} inputs checked: {}\n", dir, report.manifests,
              report.inputs_checked,
              !report.clean()     ? summary
              : only_temporaries ? "all artefacts match (" + summary + ")"

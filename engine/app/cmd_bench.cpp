@@ -11,7 +11,7 @@
 
 #include "command.hpp"
 #include "insertion/inserter.hpp"
-#include "options.hpp"
+#include "command_line.hpp"
 #include "repose/error.hpp"
 #include "repose/input_limits.hpp"
 #include "repose/run_file.hpp"
@@ -19,8 +19,7 @@
 
 namespace {
 
-constexpr const char* kHelp =
-    "usage: repose bench RUN.json [--threads N] [--dump FILE] [--state FILE]\n\n"
+constexpr const char* kAbout =
     "Runs the particles listed in RUN.json and its insertions (stop rules other than max_time\n"
     "are ignored) for round(max_time / step) steps, without writing anything, and prints the\n"
     "wall time of the stepping (insertions included) alone, sphere-steps per second (spheres at\n"
@@ -30,19 +29,17 @@ constexpr const char* kHelp =
     "digits), to start another run from this state.\n";
 
 int bench(const std::vector<std::string>& args) {
-  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-    fmt::print("{}", kHelp);
-    return args.empty() ? 2 : 0;
-  }
-  const repose::app::Options opt({args.begin() + 1, args.end()}, {"threads", "dump", "state"}, {});
-  repose::SimulationSpec spec = repose::load_run_file(args[0]);
-  if (const auto t = opt.get("threads")) {
-    const double n = repose::app::parse_number(*t, "--threads");
-    if (!(n >= 1 && n <= repose::kMaxThreads) || n != std::floor(n))
-      throw repose::InputError("command line", "--threads",
-                               "must be an integer in 1.." + std::to_string(repose::kMaxThreads));
-    spec.threads = static_cast<int>(n);
-  }
+  repose::app::CommandLine opt("repose bench", kAbout);
+  opt.positional("RUN.json", "the run file");
+  opt.option("threads", "N", "OpenMP threads (default: the run file's)");
+  opt.option("dump", "FILE", "write the final spheres as 'x y z r' lines");
+  opt.option("state", "FILE", "write the final clumps as a run file's \"particles\" array");
+  if (const auto rc = opt.parse(args)) return *rc;
+  const auto threads = opt.get("threads");
+  const long long thread_count =
+      threads ? repose::app::parse_integer(*threads, "--threads", 1, repose::kMaxThreads) : 0;
+  repose::SimulationSpec spec = repose::load_run_file(opt.required("RUN.json"));
+  if (threads) spec.threads = static_cast<int>(thread_count);
   repose::Solver solver(spec);
   // Insertions as `repose simulate` makes them (same seed, same times), when the file has any.
   std::unique_ptr<repose::Inserter> inserter;

@@ -10,7 +10,7 @@
 
 #include "command.hpp"
 #include "json_input.hpp"
-#include "options.hpp"
+#include "command_line.hpp"
 #include "repose/analysis/fit_json.hpp"
 #include "repose/atomic_file.hpp"
 #include "repose/discrepancy/report.hpp"
@@ -25,16 +25,7 @@ using namespace repose::discrepancy;
 using nlohmann::json;
 
 constexpr const char* kUsage =
-    R"(usage: repose discrepancy --measured measured.csv --verification verify.csv --out discrepancy.json
-                          [--sensitivity sens.csv] [--fit CONTAINER=fit.json]... [--root x1,x2]
-                          [--fit-sensitivity D1,D2] [--alpha 0.05] [--calibrated K]
-                          [--fitted K] [--base-refit linear|surfaces --box a1,b1,a2,b2]
-                          [--step-box a1,b1,a2,b2] [--choose unbounded|in-box]
-                          [--strength-range NAME=LO,HI]... [--strength NAME=THETA]...
-                          [--switch NAME]... [--hold static_friction|rolling_friction]
-                          [--null-draws 4000]
-
-Residual (measured mean - verification mean) on every observable both files have, with its
+    R"(Residual (measured mean - verification mean) on every observable both files have, with its
 noise; chi^2 against noise; with --sensitivity (common-seed finite differences: rows
 'base', 'static_friction', 'rolling_friction' and one parameter per candidate effect) the
 residual is projected away from what the calibration parameters can absorb, each candidate is
@@ -100,7 +91,7 @@ FactorBox parse_box(const std::string& text, const std::string& option) {
 
 // --strength-range NAME=LO,HI, --strength NAME=THETA and --switch NAME, for candidates the
 // sensitivities have (scored or not: a round's table may hold one whose probes fell short).
-std::vector<StrengthRange> parse_strength_ranges(const repose::app::Options& opts,
+std::vector<StrengthRange> parse_strength_ranges(const repose::app::CommandLine& opts,
                                                  const std::optional<SensitivitySplit>& split) {
   const auto known = [&](const std::string& name) {
     if (!split) return false;
@@ -250,15 +241,27 @@ std::optional<SensitivitySplit> sensitivities(const std::optional<std::string>& 
 }
 
 int run_discrepancy(const std::vector<std::string>& args) {
-  const repose::app::Options opts(
-      args,
-      {"measured", "verification", "sensitivity", "root", "fit-sensitivity", "alpha", "calibrated",
-       "fitted", "base-refit", "box", "step-box", "choose", "null-draws", "out"},
-      {"fit", "strength-range", "strength", "switch", "hold"});
-  if (opts.help()) {
-    fmt::print("{}", kUsage);
-    return 0;
-  }
+  repose::app::CommandLine opts("repose discrepancy", kUsage);
+  opts.option("measured", "measured.csv", "the variety's measured data", true);
+  opts.option("verification", "verify.csv", "the verification runs at the root", true);
+  opts.option("out", "discrepancy.json", "where the analysis is written", true);
+  opts.option("sensitivity", "sens.csv", "common-seed finite-difference runs");
+  opts.repeatable("fit", "CONTAINER=fit.json", "a fitted surface of an observable");
+  opts.option("root", "x1,x2", "the calibrated point");
+  opts.option("fit-sensitivity", "D1,D2", "calibration sensitivities from the fitted surfaces");
+  opts.option("alpha", "A", "level of the tests (default 0.05)");
+  opts.option("calibrated", "K", "observables the root was solved for");
+  opts.option("fitted", "K", "parameters already fitted to these data");
+  opts.option("base-refit", "linear|surfaces", "how mu_s, mu_r are refitted (default linear)");
+  opts.option("box", "a1,b1,a2,b2", "the box of --base-refit surfaces");
+  opts.option("step-box", "a1,b1,a2,b2", "hold each candidate's step in this box");
+  opts.option("choose", "unbounded|in-box", "which fit chooses the candidate");
+  opts.repeatable("strength-range", "NAME=LO,HI", "bounds of a candidate's strength");
+  opts.repeatable("strength", "NAME=THETA", "the strength the verification ran at");
+  opts.repeatable("switch", "NAME", "a candidate that is off or on, nothing between");
+  opts.repeatable("hold", "PARAMETER", "static_friction or rolling_friction, held");
+  opts.option("null-draws", "N", "bootstrap draws of the null (default 4000; 0: chi^2 tails)");
+  if (const auto rc = opts.parse(args)) return *rc;
   const std::string measured_path = opts.required("measured");
   const std::string verification_path = opts.required("verification");
   const std::string out = opts.required("out");

@@ -5,24 +5,19 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
-#include "options.hpp"
+#include "command_line.hpp"
 #include "repose/scenario/effects.hpp"
 
 namespace {
 
-constexpr const char* kUsage = R"(usage: repose effects
-
-Prints every candidate effect of `repose prepare --effect NAME=VALUE` as a JSON list: name,
+constexpr const char* kAbout = R"(Prints every candidate effect of `repose prepare --effect NAME=VALUE` as a JSON list: name,
 meaning, range (as the messages write it), lower and upper bound of theta (null: unbounded),
 whether each bound is inclusive, and whether the effect is a switch (theta 0 or 1 only).
 )";
 
 int run_effects(const std::vector<std::string>& args) {
-  const repose::app::Options opts(args, {}, {});
-  if (opts.help()) {
-    fmt::print("{}", kUsage);
-    return 0;
-  }
+  repose::app::CommandLine opts("repose effects", kAbout);
+  if (const auto rc = opts.parse(args)) return *rc;
   fmt::print("{}\n", repose::scenario::effects_json().dump(2));
   return 0;
 }

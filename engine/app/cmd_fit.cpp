@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
-#include "options.hpp"
+#include "command_line.hpp"
 #include "repose/analysis/anova.hpp"
 #include "repose/analysis/csv_table.hpp"
 #include "repose/analysis/fit_json.hpp"
@@ -21,10 +21,7 @@ namespace {
 using namespace repose::analysis;
 using nlohmann::json;
 
-constexpr const char* kUsage = R"(usage: repose fit --table runs.csv --container NAME --out fit.json
-                  [--response angle] [--x1 static_friction] [--x2 rolling_friction]
-
-Fits y = b0 + b1 x1 + b2 x2 + b12 x1 x2 + b11 x1^2 + b22 x2^2 by least squares to every row of
+constexpr const char* kAbout = R"(Fits y = b0 + b1 x1 + b2 x2 + b12 x1 x2 + b11 x1^2 + b22 x2^2 by least squares to every row of
 runs.csv whose `container` is NAME (replicates included), and writes the coefficients, their
 standard errors and covariance, R^2, the lack-of-fit test against pure error, the data used, and
 a two-way ANOVA with interaction (levels of x1 and x2 as factors). See docs/analysis.md.
@@ -42,11 +39,14 @@ std::string list_containers(const CsvTable& table) {
 }
 
 int run_fit(const std::vector<std::string>& args) {
-  const repose::app::Options opts(args, {"table", "container", "response", "x1", "x2", "out"}, {});
-  if (opts.help()) {
-    fmt::print("{}", kUsage);
-    return 0;
-  }
+  repose::app::CommandLine opts("repose fit", kAbout);
+  opts.option("table", "runs.csv", "one row per run: container, x1, x2, response", true);
+  opts.option("container", "NAME", "fit the rows of this container", true);
+  opts.option("out", "fit.json", "where the fit is written", true);
+  opts.option("response", "COLUMN", "the response column (default angle)");
+  opts.option("x1", "COLUMN", "first factor (default static_friction)");
+  opts.option("x2", "COLUMN", "second factor (default rolling_friction)");
+  if (const auto rc = opts.parse(args)) return *rc;
   const std::string table_path = opts.required("table");
   const std::string container = opts.required("container");
   const std::string out = opts.required("out");

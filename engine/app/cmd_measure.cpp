@@ -2,15 +2,14 @@
 #include <fmt/core.h>
 
 #include "command.hpp"
+#include "command_line.hpp"
 #include "repose/atomic_file.hpp"
 #include "repose/error.hpp"
 #include "repose/measure/measurement.hpp"
 
 namespace {
 
-constexpr const char* usage =
-    "usage: repose measure RESULT.h5 --config MEASURE.json [--out MEASUREMENT.json]\n"
-    "                      [--group final] [--partial]\n\n"
+constexpr const char* kAbout =
     "Measures the heap in RESULT.h5 (group /final; /release for fill height and bulk density)\n"
     "the way MEASURE.json says (a measurement block, or a container file with a \"measure\"\n"
     "member; see docs/measurement.md) and writes the observables, the profiles and the fits as\n"
@@ -21,35 +20,17 @@ constexpr const char* usage =
     "the slice angle needs all its flanks. For sensitivity probes, not for calibration runs.\n";
 
 int run_measure(const std::vector<std::string>& args) {
-  std::string result, config, out, group = "final";
-  auto unmeasurable = repose::measure::Unmeasurable::stop;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw repose::InputError("", a, "needs a value");
-      return args[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      fmt::print("{}", usage);
-      return 0;
-    } else if (a == "--config") {
-      config = value();
-    } else if (a == "--out") {
-      out = value();
-    } else if (a == "--group") {
-      group = value();
-    } else if (a == "--partial") {
-      unmeasurable = repose::measure::Unmeasurable::leave_out;
-    } else if (!a.empty() && a[0] == '-') {
-      throw repose::InputError("", a, "unknown option\n" + std::string(usage));
-    } else if (result.empty()) {
-      result = a;
-    } else {
-      throw repose::InputError("", a, "only one result file is measured at a time");
-    }
-  }
-  if (result.empty()) throw repose::InputError("", "RESULT.h5", "missing\n" + std::string(usage));
-  if (config.empty()) throw repose::InputError("", "--config", "missing\n" + std::string(usage));
+  repose::app::CommandLine cl("repose measure", kAbout);
+  cl.positional("RESULT.h5", "a result file of repose simulate");
+  cl.option("config", "MEASURE.json", "a measurement block or a container file", true);
+  cl.option("out", "MEASUREMENT.json", "where the measurement goes (default: standard output)");
+  cl.option("group", "NAME", "the state measured (default final)");
+  cl.flag("partial", "leave out what cannot be measured instead of refusing the heap");
+  if (const auto rc = cl.parse(args)) return *rc;
+  const std::string result = cl.required("RESULT.h5"), config = cl.required("config"),
+                    out = cl.get_or("out", ""), group = cl.get_or("group", "final");
+  const auto unmeasurable = cl.has("partial") ? repose::measure::Unmeasurable::leave_out
+                                              : repose::measure::Unmeasurable::stop;
 
   const auto cfg = repose::measure::read_measure_config(config);
   const auto m = repose::measure::measure_file(result, cfg, group, unmeasurable);

@@ -7,7 +7,7 @@
 #include <fmt/core.h>
 
 #include "command.hpp"
-#include "options.hpp"
+#include "command_line.hpp"
 #include "repose/atomic_file.hpp"
 #include "repose/error.hpp"
 #include "repose/scenario/effects.hpp"
@@ -16,10 +16,6 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: repose prepare --variety DIR --container FILE --static-friction X\n"
-    "                      --rolling-friction Y --seed N --out RUN.json\n"
-    "                      [--materials FILE] [--engine FILE] [--name NAME]\n"
-    "                      [--effect NAME=VALUE ...] [--set PATH=VALUE ...]\n\n"
     "Assembles one fully resolved run file (docs/scenarios.md): the variety's templates (with\n"
     "its volume_scale), mix and size distribution; the container's walls, generation, lift,\n"
     "stop rule; materials and interactions (corn-corn restitution from the materials file,\n"
@@ -29,29 +25,26 @@ constexpr const char* kUsage =
     "in source.effects; applied before --set. --set replaces one field of the assembled file\n"
     "(dotted path, array indices as numbers, VALUE as JSON: --set time.stiffness_scale=0.001,\n"
     "--set insertions.0.count=200); a path that is not in the file is an error. The result is\n"
-    "validated as a run file and written atomically.\n\n"
-    "  --materials  default: CONTAINER/../../materials.json (data/materials.json)\n"
-    "  --engine     default: CONTAINER/../../engine_defaults.json (data/engine_defaults.json)\n"
+    "validated as a run file and written atomically.\n"
     "Exit 0 on success, 2 on bad input (the message names the file and the field).\n\n"
     "Effects (--effect NAME=VALUE):\n";
 
-std::string help() {
-  return kUsage + repose::scenario::effects_help();
-}
-
 int prepare(const std::vector<std::string>& args) {
-  if (args.empty()) {
-    fmt::print(stderr, "{}", help());
-    return 2;
-  }
-  const repose::app::Options opt(args,
-                                 {"variety", "container", "materials", "engine", "name",
-                                  "static-friction", "rolling-friction", "seed", "out"},
-                                 {"set", "effect"});
-  if (opt.help()) {
-    fmt::print("{}", help());
-    return 0;
-  }
+  repose::app::CommandLine opt("repose prepare", kUsage + repose::scenario::effects_help());
+  opt.option("variety", "DIR", "the variety folder (variety.json)", true);
+  opt.option("container", "FILE", "the container file", true);
+  opt.option("static-friction", "X", "corn-corn static friction", true);
+  opt.option("rolling-friction", "Y", "corn-corn rolling friction", true);
+  opt.option("seed", "N", "random seed of the insertion, an integer >= 0", true);
+  opt.option("out", "RUN.json", "where the run file is written", true);
+  opt.option("materials", "FILE",
+             "default CONTAINER/../../materials.json (data/materials.json)");
+  opt.option("engine", "FILE",
+             "default CONTAINER/../../engine_defaults.json (data/engine_defaults.json)");
+  opt.option("name", "NAME", "the run's name");
+  opt.repeatable("effect", "NAME=VALUE", "apply one candidate model effect (listed below)");
+  opt.repeatable("set", "PATH=VALUE", "replace one field of the assembled file");
+  if (const auto rc = opt.parse(args)) return *rc;
   repose::scenario::PrepareInputs in;
   in.variety_dir = opt.required("variety");
   in.container_file = opt.required("container");

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "command_line.hpp"
 #include "io/json_file.hpp"
 #include "repose/atomic_file.hpp"
 #include "repose/error.hpp"
@@ -16,43 +17,17 @@
 
 namespace {
 
-constexpr const char* kUsage = R"(usage:
+constexpr const char* kAbout = R"(Three forms:
   repose shapes --class CLASS --size L,W,T --spheres N [--volume V] --out FILE
   repose shapes --stl MESH.stl --spheres N [--volume V] --out FILE
   repose shapes --spec SPEC.json --out SHAPES.json
-
-  CLASS        horse_tooth | spherical_cone | spheroid | oblate | irregular (docs/shapes.md)
-  --size       kernel length, width, thickness in m (body x, y, z)
-  --spheres    number of spheres (default 20)
-  --volume     scale the model uniformly to this volume, m^3 (recorded in the output)
-  --name       template name (default: the class, or the mesh file's stem)
-  --material   material name (default corn)
-  --resolution voxels across the smallest extent (default 24)
-  --min-radius smallest sphere radius in m (default 0.1 x the smallest extent)
-  --radius-growth  added to the distance to the surface, x the smallest extent (default 0,0.01,0.02)
-  --outside-weight  cost of a sphere's volume outside the solid per unit inside volume gained
+CLASS is horse_tooth, spherical_cone, spheroid, oblate or irregular (docs/shapes.md). Prints how
+well the spheres reproduce the solid (volume error, coverage, extent).
 )";
 
 using repose::InputError;
 
-double parse_number(const std::string& s, const std::string& option) {
-  try {
-    size_t used = 0;
-    const double v = std::stod(s, &used);
-    if (used == s.size() && std::isfinite(v)) return v;
-  } catch (const std::exception&) {
-  }
-  throw InputError("<command line>", option, fmt::format("'{}' is not a finite number", s));
-}
-
-// An integer in [lo, hi], checked before the cast to int (4294967297 would wrap to 1).
-int parse_count(const std::string& s, const std::string& option, int lo, int hi) {
-  const double v = parse_number(s, option);
-  if (!(v >= lo && v <= hi) || v != std::floor(v))
-    throw InputError("<command line>", option,
-                     fmt::format("'{}' is not an integer in {}..{}", s, lo, hi));
-  return static_cast<int>(v);
-}
+using repose::app::parse_number;
 
 void print_fit(const repose::shapes::ClumpTemplate& t) {
   const auto& b = t.provenance["build"];
@@ -76,50 +51,44 @@ void print_fit(const repose::shapes::ClumpTemplate& t) {
 int run_shapes(const std::vector<std::string>& args) {
   using namespace repose::shapes;
   BuildRequest rq;
-  std::string out, spec, cls_name, size_text;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--help" || a == "-h") {
-      fmt::print("{}", kUsage);
-      return 0;
-    }
-    if (i + 1 >= args.size())
-      throw InputError("<command line>", a, "needs a value\n" + std::string(kUsage));
-    const std::string& v = args[++i];
-    if (a == "--class")
-      cls_name = v;
-    else if (a == "--size")
-      size_text = v;
-    else if (a == "--stl")
-      rq.stl = v;
-    else if (a == "--spec")
-      spec = v;
-    else if (a == "--out")
-      out = v;
-    else if (a == "--name")
-      rq.name = v;
-    else if (a == "--material")
-      rq.material = v;
-    else if (a == "--spheres")
-      rq.fill.spheres = parse_count(v, a, 1, repose::shapes::kMaxSpheres);
-    else if (a == "--resolution")
-      rq.fill.resolution = parse_count(v, a, repose::shapes::kMinResolution,
-                                       repose::shapes::kMaxResolution);
-    else if (a == "--min-radius")
-      rq.fill.min_radius = parse_number(v, a);
-    else if (a == "--volume")
-      rq.target_volume = parse_number(v, a);
-    else if (a == "--outside-weight")
-      rq.fill.outside_weight = parse_number(v, a);
-    else if (a == "--radius-growth") {
-      rq.fill.radius_growth.clear();
-      std::istringstream s(v);
-      for (std::string part; std::getline(s, part, ',');)
-        rq.fill.radius_growth.push_back(parse_number(part, a));
-    } else
-      throw InputError("<command line>", a, "unknown option\n" + std::string(kUsage));
+  repose::app::CommandLine cl("repose shapes", kAbout);
+  cl.option("class", "CLASS", "a kernel shape class (docs/shapes.md)");
+  cl.option("size", "L,W,T", "kernel length, width, thickness in m (body x, y, z)");
+  cl.option("stl", "MESH.stl", "a closed STL mesh instead of a class");
+  cl.option("spec", "SPEC.json", "build a whole shapes file from a spec");
+  cl.option("out", "FILE", "where the template or shapes file is written", true);
+  cl.option("spheres", "N", "number of spheres (default 20)");
+  cl.option("volume", "V", "scale the model uniformly to this volume, m^3 (recorded)");
+  cl.option("name", "NAME", "template name (default: the class, or the mesh file's stem)");
+  cl.option("material", "NAME", "material name (default corn)");
+  cl.option("resolution", "N", "voxels across the smallest extent (default 24)");
+  cl.option("min-radius", "R", "smallest sphere radius in m (default 0.1 x smallest extent)");
+  cl.option("radius-growth", "G,G,...",
+            "added to the distance to the surface, x the smallest extent (default 0,0.01,0.02)");
+  cl.option("outside-weight", "W",
+            "cost of a sphere's volume outside the solid per unit inside volume gained");
+  if (const auto rc = cl.parse(args)) return *rc;
+  const std::string out = cl.required("out"), spec = cl.get_or("spec", ""),
+                    cls_name = cl.get_or("class", ""), size_text = cl.get_or("size", "");
+  rq.stl = cl.get_or("stl", "");
+  rq.name = cl.get_or("name", rq.name);
+  rq.material = cl.get_or("material", rq.material);
+  if (const auto v = cl.get("spheres"))
+    rq.fill.spheres = static_cast<int>(
+        repose::app::parse_integer(*v, "--spheres", 1, repose::shapes::kMaxSpheres));
+  if (const auto v = cl.get("resolution"))
+    rq.fill.resolution = static_cast<int>(repose::app::parse_integer(
+        *v, "--resolution", repose::shapes::kMinResolution, repose::shapes::kMaxResolution));
+  if (const auto v = cl.get("min-radius")) rq.fill.min_radius = parse_number(*v, "--min-radius");
+  if (const auto v = cl.get("volume")) rq.target_volume = parse_number(*v, "--volume");
+  if (const auto v = cl.get("outside-weight"))
+    rq.fill.outside_weight = parse_number(*v, "--outside-weight");
+  if (const auto v = cl.get("radius-growth")) {
+    rq.fill.radius_growth.clear();
+    std::istringstream s(*v);
+    for (std::string part; std::getline(s, part, ',');)
+      rq.fill.radius_growth.push_back(parse_number(part, "--radius-growth"));
   }
-  if (out.empty()) throw InputError("<command line>", "--out", "required");
   if (!spec.empty()) {
     const nlohmann::json j = repose::io::read_json_file(spec, "shape spec file");
     const nlohmann::json shapes = build_shapes_file(j, spec);
@@ -129,7 +98,7 @@ int run_shapes(const std::vector<std::string>& args) {
   }
   if (cls_name.empty() == rq.stl.empty())
     throw InputError("<command line>", "--class/--stl",
-                     "give exactly one of them\n" + std::string(kUsage));
+                     "give exactly one of them");
   if (rq.fill.spheres < 1) throw InputError("<command line>", "--spheres", "must be at least 1");
   if (!(rq.fill.min_radius >= 0))
     throw InputError("<command line>", "--min-radius", "must be >= 0");

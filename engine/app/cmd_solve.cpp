@@ -11,7 +11,7 @@
 
 #include "command.hpp"
 #include "json_input.hpp"
-#include "options.hpp"
+#include "command_line.hpp"
 #include "repose/analysis/bounded_calibration.hpp"
 #include "repose/analysis/fit_json.hpp"
 #include "repose/analysis/measured_target.hpp"
@@ -26,13 +26,7 @@ using namespace repose::analysis;
 using nlohmann::json;
 
 constexpr const char* kUsage =
-    R"(usage: repose solve --fit NAME=fit.json --fit NAME=fit.json --out roots.json
-                    [--measured measured.csv] [--target NAME=VALUE]... [--observable angle]
-                    [--admissible-x1-min 0] [--admissible-x1-max 0.5] [--admissible-x2-min 0]
-                    [--design-box 0.1,0.5,0.01,0.09] [--window x1min,x1max,x2min,x2max]
-                    [--alpha 0.05] [--draws 2000]
-
-Solves f1(x1, x2) = y1, f2(x1, x2) = y2 for the two surfaces written by `repose fit`, through
+    R"(Solves f1(x1, x2) = y1, f2(x1, x2) = y2 for the two surfaces written by `repose fit`, through
 the resultant quartic in x1, and lists every real root group by x1 descending, each with the
 flags admissible (x1min < x1 < x1max, x2 >= x2min) and inside_design_box, the Jacobian and its
 condition number, and the covariance of (x1, x2) propagated from the fits' prediction variances
@@ -181,15 +175,20 @@ DesignBox parse_design_box(const std::optional<std::string>& text,
 }
 
 int run_solve(const std::vector<std::string>& args) {
-  const repose::app::Options opts(args,
-                                  {"measured", "observable", "out", "admissible-x1-min",
-                                   "admissible-x1-max", "admissible-x2-min", "design-box",
-                                   "window", "alpha", "draws"},
-                                  {"fit", "target"});
-  if (opts.help()) {
-    fmt::print("{}", kUsage);
-    return 0;
-  }
+  repose::app::CommandLine opts("repose solve", kUsage);
+  opts.repeatable("fit", "NAME=fit.json", "a container's surface from `repose fit` (twice)");
+  opts.option("out", "roots.json", "where the roots and the calibration are written", true);
+  opts.option("measured", "measured.csv", "the measured targets");
+  opts.repeatable("target", "NAME=VALUE", "a fixed target for container NAME (sd 0)");
+  opts.option("observable", "NAME", "the measured observable (default angle)");
+  opts.option("admissible-x1-min", "X", "admissible x1 > X (default 0)");
+  opts.option("admissible-x1-max", "X", "admissible x1 < X (default 0.5)");
+  opts.option("admissible-x2-min", "X", "admissible x2 >= X (default 0)");
+  opts.option("design-box", "x1min,x1max,x2min,x2max", "default 0.1,0.5,0.01,0.09");
+  opts.option("window", "x1min,x1max,x2min,x2max", "the calibration's window (default: the box)");
+  opts.option("alpha", "A", "level of the calibration's test (default 0.05)");
+  opts.option("draws", "N", "parametric bootstrap draws (default 2000)");
+  if (const auto rc = opts.parse(args)) return *rc;
   const std::string out = opts.required("out");
   const std::string observable = opts.get_or("observable", "angle");
   const auto fit_args = opts.all("fit");
