@@ -15,5 +15,6 @@ job.log.f.write(r.stdout + r.stderr)
 if r.returncode != 0:
     sys.exit(f"variety {p.variety_dir} is not valid:\n{r.stderr.strip()}")
 with atomic_output(snakemake.output.report) as f:
-    f.write(r.stdout)
+    # Warnings (a volume scale calibrated for another shapes file) belong in the summary too.
+    f.write(r.stdout + r.stderr)
 job.finish()

@@ -126,6 +126,7 @@ Variety load_variety(const std::filesystem::path& dir, const std::filesystem::pa
 
   // Templates, with the volume-scale hook applied.
   const auto spath = file_inside(dir, j, "shapes", vf);
+  v.shapes_file = spath;
   const std::string sf = spath.string();
   const json shapes = read_json(spath, "shapes file");
   const json& list = need(shapes, "templates", sf, "templates", json::value_t::array);
@@ -133,6 +134,9 @@ Variety load_variety(const std::filesystem::path& dir, const std::filesystem::pa
   const json scales = j.contains("volume_scale")
                           ? need(j, "volume_scale", vf, "volume_scale", json::value_t::object)
                           : json::object();
+  v.has_volume_scale = j.contains("volume_scale");
+  if (scales.contains("shapes_sha256"))
+    v.volume_scale_shapes_sha256 = need_string(scales, "shapes_sha256", vf, "volume_scale.shapes_sha256");
   std::set<std::string> names;
   for (size_t n = 0; n < list.size(); ++n) {
     VarietyTemplate t;
@@ -155,7 +159,7 @@ Variety load_variety(const std::filesystem::path& dir, const std::filesystem::pa
     v.templates.push_back(std::move(t));
   }
   for (const auto& [key, val] : scales.items())
-    if (key != "source" && !names.count(key))
+    if (key != "source" && key != "shapes_sha256" && !names.count(key))
       throw InputError(vf, "volume_scale." + key, fmt::format("no template '{}' in {}", key, sf));
 
   // Mix by number.

@@ -53,6 +53,11 @@ struct Variety {
   std::string name, description, material;
   double material_density = 0;  // kg/m^3, from the materials file
   std::vector<VarietyTemplate> templates;
+  std::filesystem::path shapes_file;  // the one variety.json names
+  // volume_scale is calibrated for one shapes file (the fill height of its models); its
+  // shapes_sha256 names that file's bytes, so `repose variety check` can tell a stale scale.
+  bool has_volume_scale = false;
+  std::optional<std::string> volume_scale_shapes_sha256;
   std::vector<MixEntry> mix;
   SizeDistribution size;
   std::vector<Measurement> measured;
