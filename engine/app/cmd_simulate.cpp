@@ -26,12 +26,19 @@ int simulate(const std::vector<std::string>& args) {
   opt.option("out", "DIR", "folder for result.h5 (and snapshots.xdmf)", true);
   opt.option("threads", "N", "OpenMP threads (default: the run file's)");
   opt.option("log", "info|warn", "warn: progress lines off (default info)");
+  opt.option("expect-end", "T",
+             "simulated s at which such runs usually stop, for the progress line (no effect on "
+             "the result)");
   if (const auto rc = opt.parse(args)) return *rc;
   const std::string run_file = opt.required("RUN.json");
   const std::string out = opt.required("out");
   const auto threads = opt.get("threads");
   const long long thread_count =
       threads ? repose::app::parse_integer(*threads, "--threads", 1, repose::kMaxThreads) : 0;
+  repose::RunOptions run_options;
+  run_options.expected_end = opt.number_or("expect-end", 0);
+  if (run_options.expected_end < 0)
+    throw repose::InputError("command line", "--expect-end", "must be >= 0 (s)");
   const std::string log = opt.get_or("log", "info");
   if (log != "info" && log != "warn")
     throw repose::InputError("command line", "--log", "'" + log + "' is not info or warn");
@@ -47,7 +54,7 @@ int simulate(const std::vector<std::string>& args) {
   std::signal(SIGINT, [](int) { repose::request_interrupt(); });
   std::signal(SIGTERM, [](int) { repose::request_interrupt(); });
   try {
-    repose::run_simulation(spec, out);
+    repose::run_simulation(spec, out, run_options);
   } catch (const repose::RunInterrupted& e) {
     spdlog::error("{}", e.what());
     return 130;

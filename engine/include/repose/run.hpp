@@ -19,7 +19,15 @@ struct RunSummary {
   std::filesystem::path result_file;
 };
 
-RunSummary run_simulation(const SimulationSpec& spec, const std::filesystem::path& out_dir);
+// What a run is told besides its spec; none of it changes the result.
+struct RunOptions {
+  // Simulated time at which runs like this one usually stop (at rest), for the progress line's
+  // percentage and time left; 0: not known, and the line counts against max_time.
+  double expected_end = 0;
+};
+
+RunSummary run_simulation(const SimulationSpec& spec, const std::filesystem::path& out_dir,
+                          const RunOptions& options = {});
 
 // Asks a running simulation to stop (safe to call from a signal handler): run_simulation then
 // throws RunInterrupted and leaves no result file behind.

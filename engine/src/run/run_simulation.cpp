@@ -48,7 +48,8 @@ void request_interrupt() {
   g_interrupt = 1;
 }
 
-RunSummary run_simulation(const SimulationSpec& spec, const std::filesystem::path& out_dir) {
+RunSummary run_simulation(const SimulationSpec& spec, const std::filesystem::path& out_dir,
+                          const RunOptions& options) {
   std::filesystem::create_directories(out_dir);
   RunSummary sum;
   sum.result_file = out_dir / "result.h5";
@@ -106,20 +107,20 @@ RunSummary run_simulation(const SimulationSpec& spec, const std::filesystem::pat
     const double wall = elapsed();
     if (wall - last_progress >= spec.output.progress_interval) {
       const double rate = (solver.steps() - steps_at_progress) / (wall - last_progress);
-      const double left = (spec.stop.max_time - solver.time()) / spec.time_step / rate;
       const auto c = solver.contacts();
       const auto e = solver.energies();
       const double mean_ke = (e.translational + e.rotational) / std::max(1, solver.clump_count());
-      // Against max_time, the only end known in advance; most runs stop at rest well before it,
-      // and the line says what the rest criterion still waits for.
+      const double wall_per_sim_s = 1.0 / (rate * spec.time_step);
+      const auto p = estimate_progress(solver.time(), spec.stop.max_time, options.expected_end,
+                                       wall_per_sim_s);
       spdlog::info(
-          "t = {:.3f} s ({:4.1f}% of max_time {:.3f} s) | {:.3g} steps/s, {:.3g} sphere-steps/s | "
-          "{} clumps, {} contacts | elapsed {}, at most {} left | {}",
-          solver.time(), 100 * solver.time() / spec.stop.max_time, spec.stop.max_time, rate,
-          rate * solver.sphere_count(), solver.clump_count(), c.particle, duration_text(wall),
-          duration_text(left),
+          "t = {:.3f} s ({:4.1f}% {}) | {:.3g} steps/s, {:.3g} sphere-steps/s | "
+          "{} clumps, {} contacts | elapsed {}, {}{} left | {}",
+          solver.time(), p.percent, p.basis, rate, rate * solver.sphere_count(),
+          solver.clump_count(), c.particle, duration_text(wall), p.at_most ? "at most " : "about ",
+          duration_text(p.wall_left),
           rest_outlook(spec.stop, stop.phase(), solver.time(), stop.rest_since(), mean_ke,
-                       1.0 / (rate * spec.time_step)));
+                       wall_per_sim_s));
       last_progress = wall;
       steps_at_progress = solver.steps();
     }

@@ -39,6 +39,28 @@ std::string StopCriterion::check(const Solver& solver, bool insertion_done) {
   return t - rest_since_ >= s_.rest_hold ? "at_rest" : "";
 }
 
+ProgressEstimate estimate_progress(double time, double max_time, double expected_end,
+                                   double wall_per_sim_s) {
+  ProgressEstimate p;
+  if (expected_end > 0 && expected_end < max_time && time < expected_end) {
+    p.percent = 100 * time / expected_end;
+    p.wall_left = (expected_end - time) * wall_per_sim_s;
+    p.basis = fmt::format("of the usual end t = {:.2f} s", expected_end);
+  } else if (expected_end > 0 && expected_end < max_time) {
+    p.percent = 99;
+    p.wall_left = (max_time - time) * wall_per_sim_s;
+    p.at_most = true;
+    p.basis = fmt::format("past the usual end t = {:.2f} s; max_time {:.2f} s", expected_end,
+                          max_time);
+  } else {
+    p.percent = 100 * time / max_time;
+    p.wall_left = (max_time - time) * wall_per_sim_s;
+    p.at_most = true;
+    p.basis = fmt::format("of max_time {:.2f} s; no usual end known", max_time);
+  }
+  return p;
+}
+
 std::string rest_outlook(const StopSpec& s, StopCriterion::Phase phase, double time,
                          double rest_since, double mean_kinetic_energy, double wall_per_sim_s) {
   using P = StopCriterion::Phase;

@@ -33,4 +33,17 @@ class StopCriterion {
 std::string rest_outlook(const StopSpec& s, StopCriterion::Phase phase, double time,
                          double rest_since, double mean_kinetic_energy, double wall_per_sim_s);
 
+// The progress line's percentage and wall time left. Runs stop at rest, usually near half of
+// max_time, so against max_time alone the bar would stall near 50 % and the time left would be
+// twice the truth: with `expected_end` (the usual stop time, from earlier runs) both count
+// against it, and past it the line says so and gives only the bound max_time sets.
+struct ProgressEstimate {
+  double percent = 0;
+  double wall_left = 0;       // s; an upper bound when `at_most`
+  bool at_most = false;
+  std::string basis;          // what the percentage is of
+};
+ProgressEstimate estimate_progress(double time, double max_time, double expected_end,
+                                   double wall_per_sim_s);
+
 }  // namespace repose

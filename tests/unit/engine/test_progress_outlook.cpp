@@ -28,3 +28,27 @@ TEST_CASE("progress outlook names the rest stop and, at rest, when it comes", "[
                           Catch::Contains("about 2s left"));
   CHECK(rest_outlook(s, P::kNoRestStop, 1, -1, 0, 30) == "no rest criterion: runs to max_time");
 }
+
+TEST_CASE("progress counts against the usual end when earlier runs tell it", "[engine][run]") {
+  using repose::estimate_progress;
+  // A run that usually stops at t = 3.5 s of max_time 7 s, 40 wall s per simulated s.
+  auto p = estimate_progress(1.75, 7.0, 3.5, 40);
+  CHECK(p.percent == Approx(50));
+  CHECK(p.wall_left == Approx(70));
+  CHECK_FALSE(p.at_most);
+  CHECK_THAT(p.basis, Catch::Contains("usual end t = 3.50 s"));
+  // Past the usual end: no percentage beyond 99, and only the bound max_time gives.
+  p = estimate_progress(4.0, 7.0, 3.5, 40);
+  CHECK(p.percent == Approx(99));
+  CHECK(p.at_most);
+  CHECK(p.wall_left == Approx(120));
+  CHECK_THAT(p.basis, Catch::Contains("past the usual end"));
+  // Nothing known: against max_time, said to be an upper bound.
+  p = estimate_progress(1.75, 7.0, 0, 40);
+  CHECK(p.percent == Approx(25));
+  CHECK(p.at_most);
+  CHECK(p.wall_left == Approx(210));
+  CHECK_THAT(p.basis, Catch::Contains("no usual end known"));
+  // An "usual end" at or beyond max_time says nothing max_time does not.
+  CHECK(estimate_progress(1.0, 7.0, 9.0, 40).at_most);
+}
