@@ -11,6 +11,7 @@ PKGS=(
   python3-scipy  # the synthetic proof's tails (workflow/scripts/proof_statistics.py)
   python3-jinja2  # the experiments' history page (workflow/scripts/experiment_history.py)
   chromium
+  python3-paraview xvfb  # test_paraview.sh: pvpython opens a heap (needs an X server)
   liggghts
   procps  # pgrep: scripts/prove-loop.sh tells a stale Snakemake lock from a live run
 )

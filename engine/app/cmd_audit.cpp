@@ -45,7 +45,7 @@ int audit(const std::vector<std::string>& args) {
   const bool only_temporaries = report.clean() && !report.findings.empty();
   fmt::print("audit {}: {} manifests, {} inputs checked: {}\n", dir, report.manifests,
              report.inputs_checked,
-             !report.clean()     ? summary
+             !report.clean()    ? summary
              : only_temporaries ? "all artefacts match (" + summary + ")"
                                 : std::string("all artefacts match"));
   return report.clean() ? 0 : 1;

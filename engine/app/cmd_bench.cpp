@@ -1,7 +1,7 @@
-// repose bench RUN.json [--threads N] [--dump FILE] [--state FILE]: steps a run file's particles (explicit ones
-// and its insertions) with no output at all and times only the stepping, for comparisons against
-// other engines (tests/bench/vs_liggghts.sh, vs_liggghts_cylinder.sh). Prints one "key value"
-// per line.
+// repose bench RUN.json [--threads N] [--dump FILE] [--state FILE]: steps a run file's particles
+// (explicit ones and its insertions) with no output at all and times only the stepping, for
+// comparisons against other engines (tests/bench/vs_liggghts.sh, vs_liggghts_cylinder.sh). Prints
+// one "key value" per line.
 #include <fmt/core.h>
 
 #include <chrono>
@@ -10,8 +10,8 @@
 #include <memory>
 
 #include "command.hpp"
-#include "insertion/inserter.hpp"
 #include "command_line.hpp"
+#include "insertion/inserter.hpp"
 #include "repose/error.hpp"
 #include "repose/input_limits.hpp"
 #include "repose/run_file.hpp"

@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
-#include "json_input.hpp"
 #include "command_line.hpp"
+#include "json_input.hpp"
 #include "repose/analysis/fit_json.hpp"
 #include "repose/atomic_file.hpp"
 #include "repose/discrepancy/report.hpp"
@@ -290,8 +290,7 @@ int run_discrepancy(const std::vector<std::string>& args) {
   null_options.draws = static_cast<int>(null_draws);
 
   for (const auto& name : opts.all("hold")) {
-    const auto it =
-        std::find(kCalibrationParameters.begin(), kCalibrationParameters.end(), name);
+    const auto it = std::find(kCalibrationParameters.begin(), kCalibrationParameters.end(), name);
     if (it == kCalibrationParameters.end())
       throw repose::InputError("command line", "--hold",
                                fmt::format("'{}' is not a calibration parameter (static_friction, "

@@ -10,7 +10,8 @@
 
 namespace {
 
-constexpr const char* kAbout = R"(Prints every candidate effect of `repose prepare --effect NAME=VALUE` as a JSON list: name,
+constexpr const char* kAbout =
+    R"(Prints every candidate effect of `repose prepare --effect NAME=VALUE` as a JSON list: name,
 meaning, range (as the messages write it), lower and upper bound of theta (null: unbounded),
 whether each bound is inclusive, and whether the effect is a switch (theta 0 or 1 only).
 )";

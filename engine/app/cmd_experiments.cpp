@@ -4,10 +4,10 @@
 // the engine was built from, under /usr/bin/python3, with the same arguments and exit code.
 #include <unistd.h>
 
+#include <fmt/core.h>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fmt/core.h>
 #include <string>
 #include <vector>
 

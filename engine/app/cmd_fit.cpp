@@ -21,7 +21,8 @@ namespace {
 using namespace repose::analysis;
 using nlohmann::json;
 
-constexpr const char* kAbout = R"(Fits y = b0 + b1 x1 + b2 x2 + b12 x1 x2 + b11 x1^2 + b22 x2^2 by least squares to every row of
+constexpr const char* kAbout =
+    R"(Fits y = b0 + b1 x1 + b2 x2 + b12 x1 x2 + b11 x1^2 + b22 x2^2 by least squares to every row of
 runs.csv whose `container` is NAME (replicates included), and writes the coefficients, their
 standard errors and covariance, R^2, the lack-of-fit test against pure error, the data used, and
 a two-way ANOVA with interaction (levels of x1 and x2 as factors). See docs/analysis.md.

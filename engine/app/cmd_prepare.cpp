@@ -37,8 +37,7 @@ int prepare(const std::vector<std::string>& args) {
   opt.option("rolling-friction", "Y", "corn-corn rolling friction", true);
   opt.option("seed", "N", "random seed of the insertion, an integer >= 0", true);
   opt.option("out", "RUN.json", "where the run file is written", true);
-  opt.option("materials", "FILE",
-             "default CONTAINER/../../materials.json (data/materials.json)");
+  opt.option("materials", "FILE", "default CONTAINER/../../materials.json (data/materials.json)");
   opt.option("engine", "FILE",
              "default CONTAINER/../../engine_defaults.json (data/engine_defaults.json)");
   opt.option("name", "NAME", "the run's name");

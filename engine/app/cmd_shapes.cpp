@@ -97,8 +97,7 @@ int run_shapes(const std::vector<std::string>& args) {
     return 0;
   }
   if (cls_name.empty() == rq.stl.empty())
-    throw InputError("<command line>", "--class/--stl",
-                     "give exactly one of them");
+    throw InputError("<command line>", "--class/--stl", "give exactly one of them");
   if (rq.fill.spheres < 1) throw InputError("<command line>", "--spheres", "must be at least 1");
   if (!(rq.fill.min_radius >= 0))
     throw InputError("<command line>", "--min-radius", "must be >= 0");

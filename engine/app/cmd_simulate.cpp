@@ -17,13 +17,14 @@ namespace {
 
 constexpr const char* kAbout =
     "Runs one DEM simulation described by RUN.json (docs/run-file.md) and writes DIR/result.h5\n"
-    "(docs/hdf5-layout.md) and, if snapshots were asked for, DIR/snapshots.xdmf for ParaView.\n"
+    "(docs/hdf5-layout.md), DIR/final.xdmf that opens the final heap in ParaView and, if\n"
+    "snapshots were asked for, DIR/snapshots.xdmf (docs/paraview.md).\n"
     "Progress goes to stderr. Exit 0 on success, 2 on bad input, 1 on other failures.\n";
 
 int simulate(const std::vector<std::string>& args) {
   repose::app::CommandLine opt("repose simulate", kAbout);
   opt.positional("RUN.json", "the run file");
-  opt.option("out", "DIR", "folder for result.h5 (and snapshots.xdmf)", true);
+  opt.option("out", "DIR", "folder for result.h5, final.xdmf (and snapshots.xdmf)", true);
   opt.option("threads", "N", "OpenMP threads (default: the run file's)");
   opt.option("log", "info|warn", "warn: progress lines off (default info)");
   opt.option("expect-end", "T",

@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
-#include "json_input.hpp"
 #include "command_line.hpp"
+#include "json_input.hpp"
 #include "repose/analysis/bounded_calibration.hpp"
 #include "repose/analysis/fit_json.hpp"
 #include "repose/analysis/measured_target.hpp"
@@ -63,7 +63,9 @@ json matrix_json(const std::optional<Eigen::Matrix2d>& m) {
   return {{(*m)(0, 0), (*m)(0, 1)}, {(*m)(1, 0), (*m)(1, 1)}};
 }
 
-json optional_number(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+json optional_number(const std::optional<double>& v) {
+  return v ? json(*v) : json(nullptr);
+}
 
 // `names`: the factors as the fits name them (static_friction, rolling_friction).
 std::string verdict(const BoundedCalibration& c, double alpha,
@@ -84,9 +86,10 @@ std::string verdict(const BoundedCalibration& c, double alpha,
     return "an admissible point reproduces both targets exactly: two targets and two "
            "parameters leave no degree of freedom to test";
   if (c.held_by_window())
-    return fmt::format("the best point is held at {}: the answer may lie beyond the surfaces' "
-                       "window, so runs beyond it are needed ({})",
-                       held, test);
+    return fmt::format(
+        "the best point is held at {}: the answer may lie beyond the surfaces' "
+        "window, so runs beyond it are needed ({})",
+        held, test);
   if (c.rejected(alpha))
     return fmt::format("no admissible pair reproduces both targets: {}{}", test,
                        held.empty() ? "" : fmt::format(", held at {}", held));
@@ -94,8 +97,8 @@ std::string verdict(const BoundedCalibration& c, double alpha,
                      held.empty() ? "" : fmt::format(", held at {}", held));
 }
 
-json calibration_json(const BoundedCalibration& c, const CalibrationRegion& region,
-                      double alpha, const std::array<std::string, 2>& names) {
+json calibration_json(const BoundedCalibration& c, const CalibrationRegion& region, double alpha,
+                      const std::array<std::string, 2>& names) {
   const auto bound = [](const CalibrationBound& b) {
     return json{{"value", b.value}, {"admissible", b.admissible}};
   };
@@ -298,25 +301,25 @@ int run_solve(const std::vector<std::string>& args) {
                        {"fit_covariance_known", in.surface.covariance.has_value()}});
   }
   for (const auto& r : roots) root_list.push_back(root_json(r));
-  const json doc = {{"schema", "repose.roots/2"},
-                    {"engine_version", repose::engine_version()},
-                    {"git_commit", repose::git_commit()},
-                    {"observable", observable},
-                    {"x1", x1_name},
-                    {"x2", x2_name},
-                    {"targets", targets},
-                    {"admissible",
-                     {{"x1_lower_exclusive", options.admissible.x1_lower},
-                      {"x1_upper_exclusive", options.admissible.x1_upper},
-                      {"x2_lower_inclusive", options.admissible.x2_lower}}},
-                    {"design_box",
-                     {{"x1", {options.design_box.x1_min, options.design_box.x1_max}},
-                      {"x2", {options.design_box.x2_min, options.design_box.x2_max}}}},
-                    {"window",
-                     {{"x1", {window.x1_min, window.x1_max}}, {"x2", {window.x2_min, window.x2_max}}}},
-                    {"resultant_x1_coefficients", resultant},
-                    {"roots", root_list},
-                    {"calibration", calibration_json(calibration, region, alpha, factor_names)}};
+  const json doc = {
+      {"schema", "repose.roots/2"},
+      {"engine_version", repose::engine_version()},
+      {"git_commit", repose::git_commit()},
+      {"observable", observable},
+      {"x1", x1_name},
+      {"x2", x2_name},
+      {"targets", targets},
+      {"admissible",
+       {{"x1_lower_exclusive", options.admissible.x1_lower},
+        {"x1_upper_exclusive", options.admissible.x1_upper},
+        {"x2_lower_inclusive", options.admissible.x2_lower}}},
+      {"design_box",
+       {{"x1", {options.design_box.x1_min, options.design_box.x1_max}},
+        {"x2", {options.design_box.x2_min, options.design_box.x2_max}}}},
+      {"window", {{"x1", {window.x1_min, window.x1_max}}, {"x2", {window.x2_min, window.x2_max}}}},
+      {"resultant_x1_coefficients", resultant},
+      {"roots", root_list},
+      {"calibration", calibration_json(calibration, region, alpha, factor_names)}};
   repose::write_text_atomically(out, doc.dump(2) + "\n");
 
   fmt::print("{} real root group(s) for {} = {:.4g}, {} = {:.4g}\n", roots.size(), a.container,

@@ -20,8 +20,8 @@
 namespace {
 
 namespace fs = std::filesystem;
-using repose::InputError;
 using nlohmann::json;
+using repose::InputError;
 
 constexpr const char* kAbout = R"(Subcommands:
   repose variety check DIR [--materials FILE]   validate a variety folder, print what it holds
@@ -46,7 +46,9 @@ until measured.csv holds the new variety's data. DIR must not exist; it appears 
 not at all.
 )";
 
-fs::path default_materials(const fs::path& dir) { return dir / ".." / ".." / "materials.json"; }
+fs::path default_materials(const fs::path& dir) {
+  return dir / ".." / ".." / "materials.json";
+}
 
 void warn_volume_scale(const repose::variety::Variety& v) {
   if (!v.has_volume_scale) return;
@@ -105,8 +107,7 @@ void copy_file_into(const fs::path& from, const fs::path& dir) {
 int create(const std::vector<std::string>& args) {
   repose::app::CommandLine cl("repose variety new", kNewAbout);
   cl.positional("DIR", "the new variety folder, e.g. data/varieties/zhengdan958");
-  cl.option("from", "SRC", "the variety folder to start from, e.g. data/varieties/longdan5",
-            true);
+  cl.option("from", "SRC", "the variety folder to start from, e.g. data/varieties/longdan5", true);
   cl.option("materials", "FILE", "SRC's materials (default SRC/../../materials.json)");
   if (const auto rc = cl.parse(args)) return *rc;
   const fs::path dir = fs::path(cl.required("DIR")).lexically_normal();
@@ -119,8 +120,8 @@ int create(const std::vector<std::string>& args) {
   const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
   if (!fs::is_directory(parent))
     throw InputError("command line", "DIR", "no folder " + parent.string() + " to create it in");
-  const auto source = repose::variety::load_variety(
-      src, cl.get_or("materials", default_materials(src).string()));
+  const auto source =
+      repose::variety::load_variety(src, cl.get_or("materials", default_materials(src).string()));
   json j = repose::io::read_json_file(src / "variety.json", "variety file");
 
   const std::string shapes = source.shapes_file.filename().string();
@@ -178,7 +179,8 @@ int run_variety(const std::vector<std::string>& args) {
     fmt::print("usage: repose variety check|new ...\n\n{}", kAbout);
     return 0;
   }
-  fmt::print(stderr, "repose variety: error: command line: {}\nusage: repose variety check|new ...\n\n{}",
+  fmt::print(stderr,
+             "repose variety: error: command line: {}\nusage: repose variety check|new ...\n\n{}",
              args.empty() ? "a subcommand is needed"
                           : fmt::format("field '{}': unknown subcommand (check, new)", args[0]),
              kAbout);

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <map>
 
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <CLI/CLI.hpp>
 
 #include "repose/error.hpp"
 
@@ -161,7 +161,9 @@ std::optional<int> CommandLine::parse(const std::vector<std::string>& args) {
   return std::nullopt;
 }
 
-std::string CommandLine::help() const { return impl_->app.help(); }
+std::string CommandLine::help() const {
+  return impl_->app.help();
+}
 
 std::optional<std::string> CommandLine::get(const std::string& name) const {
   const auto* o = impl_->find(name);
@@ -189,7 +191,9 @@ std::vector<std::string> CommandLine::all(const std::string& name) const {
   return o->count() == 0 ? std::vector<std::string>{} : o->results();
 }
 
-bool CommandLine::has(const std::string& name) const { return impl_->find(name)->count() > 0; }
+bool CommandLine::has(const std::string& name) const {
+  return impl_->find(name)->count() > 0;
+}
 
 std::pair<std::string, std::string> split_assignment(const std::string& text,
                                                      const std::string& option) {

@@ -25,8 +25,7 @@ class CommandLine {
   void positional(const std::string& name, const std::string& help, bool required = true);
   void option(const std::string& name, const std::string& value_name, const std::string& help,
               bool required = false);
-  void repeatable(const std::string& name, const std::string& value_name,
-                  const std::string& help);
+  void repeatable(const std::string& name, const std::string& value_name, const std::string& help);
   void flag(const std::string& name, const std::string& help);
 
   // Parses `args` (the words after the subcommand). Returns the exit code the command should

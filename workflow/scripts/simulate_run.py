@@ -36,4 +36,4 @@ job.log.run(cmd)
 # bit reproducible only at the same count, so its manifest records it. It is not a param: runs
 # made at another count are samples of the same model, and changing it re-runs nothing.
 job.finish(seed=seed, extra={"threads": snakemake.threads},
-           side_files=[os.path.join(out_dir, "snapshots.xdmf")])
+           side_files=[os.path.join(out_dir, "snapshots.xdmf"), os.path.join(out_dir, "final.xdmf")])

@@ -172,7 +172,7 @@ void ResultWriter::finish(const Solver& s, const TimeSeries& ts, const RunSummar
   write_int64s(series, "contacts_particle", ts.contacts_particle, 0);
   write_int64s(series, "contacts_wall", ts.contacts_wall, nw > 0 ? nw : 1);
 
-  write_state("/final", s);
+  write_state("/final", s, true);  // with the viewer arrays that final.xdmf shows
   f.close();
   file_.reset();
   commit_file(tmp_, final_);

@@ -63,11 +63,20 @@ std::string xml_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -115,6 +124,15 @@ void wall_quads(const SimulationSpec& spec, const std::vector<Vec3>& displacemen
 void write_xdmf(const std::filesystem::path& path, const std::string& h5_name,
                 const SimulationSpec& spec, const std::vector<double>& times,
                 const std::vector<int>& spheres, const std::vector<std::vector<Vec3>>& walls) {
+  std::vector<XdmfFrame> frames;
+  for (size_t i = 0; i < times.size(); ++i)
+    frames.push_back({"/snapshots/" + std::to_string(i), times[i], spheres[i],
+                      i < walls.size() ? walls[i] : std::vector<Vec3>{}});
+  write_xdmf(path, h5_name, spec, frames);
+}
+
+void write_xdmf(const std::filesystem::path& path, const std::string& h5_name,
+                const SimulationSpec& spec, const std::vector<XdmfFrame>& frames) {
   std::string names;
   for (size_t k = 0; k < spec.templates.size(); ++k)
     names += (k ? "; " : "") + std::to_string(k) + " = " + spec.templates[k].name;
@@ -130,11 +148,11 @@ void write_xdmf(const std::filesystem::path& path, const std::string& h5_name,
            number + "\" Precision=\"" + std::to_string(precision) + "\" Format=\"HDF\">" + ref +
            "</DataItem>\n    </Attribute>\n";
   };
-  for (size_t i = 0; i < times.size(); ++i) {
-    const std::string g = h5_name + ":/snapshots/" + std::to_string(i);
-    const std::string n = std::to_string(spheres[i]);
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const std::string g = h5_name + ":" + frames[i].group;
+    const std::string n = std::to_string(frames[i].spheres);
     x += "   <Grid Name=\"spheres" + std::to_string(i) + "\" GridType=\"Uniform\">\n";
-    x += fmt::format("    <Time Value=\"{:.9g}\"/>\n", times[i]);
+    x += fmt::format("    <Time Value=\"{:.9g}\"/>\n", frames[i].time);
     // One vertex cell per sphere: Polyvertex cells of one node each, numbered 0..M-1.
     x += "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + n +
          "\" NodesPerElement=\"1\">\n     <DataItem Dimensions=\"" + n +
@@ -160,15 +178,15 @@ void write_xdmf(const std::filesystem::path& path, const std::string& h5_name,
     x += "  <Grid Name=\"walls\" GridType=\"Collection\" CollectionType=\"Temporal\">\n"
          "   <Information Name=\"wall\" Value=\"" +
          xml_escape(wall_names) + "\"/>\n";
-    for (size_t i = 0; i < times.size(); ++i) {
+    for (size_t i = 0; i < frames.size(); ++i) {
       std::vector<Vec3> pts;
       std::vector<int> quads, owner;
-      wall_quads(spec, i < walls.size() ? walls[i] : std::vector<Vec3>{}, pts, quads, owner);
+      wall_quads(spec, frames[i].walls, pts, quads, owner);
       std::vector<double> xyz;
       for (const auto& p : pts) xyz.insert(xyz.end(), {p.x(), p.y(), p.z()});
       const std::string nq = std::to_string(owner.size()), np = std::to_string(pts.size());
       x += "   <Grid Name=\"walls" + std::to_string(i) + "\" GridType=\"Uniform\">\n";
-      x += fmt::format("    <Time Value=\"{:.9g}\"/>\n", times[i]);
+      x += fmt::format("    <Time Value=\"{:.9g}\"/>\n", frames[i].time);
       x += "    <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"" + nq +
            "\">\n     <DataItem Dimensions=\"" + nq +
            " 4\" NumberType=\"Int\" Precision=\"4\" Format=\"XML\">\n" + numbers(quads, 4) +

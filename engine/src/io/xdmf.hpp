@@ -18,6 +18,18 @@ void write_xdmf(const std::filesystem::path& path, const std::string& h5_name,
                 const SimulationSpec& spec, const std::vector<double>& times,
                 const std::vector<int>& spheres, const std::vector<std::vector<Vec3>>& walls);
 
+// One state of result.h5 for the index: its group (written with the viewer arrays), time,
+// sphere count and wall displacements.
+struct XdmfFrame {
+  std::string group;  // "/final", "/snapshots/3"
+  double time = 0;
+  int spheres = 0;
+  std::vector<Vec3> walls;
+};
+// The same index over any states: final.xdmf is the one frame "/final".
+void write_xdmf(const std::filesystem::path& path, const std::string& h5_name,
+                const SimulationSpec& spec, const std::vector<XdmfFrame>& frames);
+
 // The walls as quadrilaterals for viewing: a plate as itself, a cylinder as `segments` strips of
 // its shell, a plane as a square around its point as wide as the rest of the scene. Points are
 // appended to `points`, each quad's four point indices to `quads` and its wall index to `owner`.

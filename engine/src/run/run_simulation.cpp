@@ -60,7 +60,7 @@ RunSummary run_simulation(const SimulationSpec& spec, const std::filesystem::pat
   };
 
   // A run of this folder killed with SIGKILL left its temporaries; they would stay for ever.
-  for (const auto& name : {"result.h5", "snapshots.xdmf"})
+  for (const auto& name : {"result.h5", "snapshots.xdmf", "final.xdmf"})
     for (const auto& p : remove_stale_temporaries(out_dir / name))
       spdlog::info("removed {}, left by a run that is no longer running", p.string());
 
@@ -137,15 +137,22 @@ RunSummary run_simulation(const SimulationSpec& spec, const std::filesystem::pat
   if (sum.inserted < sum.requested)
     spdlog::warn("only {} of {} particles found room", sum.inserted, sum.requested);
   writer.finish(solver, series, sum, start_utc, utc_now());
+  // Every run's heap opens in ParaView, snapshots or not: the final state's index.
+  std::vector<Vec3> walls_now;
+  for (int k = 0; k < static_cast<int>(spec.walls.size()); ++k)
+    walls_now.push_back(solver.wall_displacement(k));
+  io::write_xdmf(
+      out_dir / "final.xdmf", sum.result_file.filename().string(), spec,
+      std::vector<io::XdmfFrame>{{"/final", sum.end_time, solver.sphere_count(), walls_now}});
   if (writer.snapshot_count() > 0)
     io::write_xdmf(out_dir / "snapshots.xdmf", sum.result_file.filename().string(), spec,
                    writer.snapshot_times(), writer.snapshot_spheres(),
                    writer.snapshot_wall_displacements());
-  spdlog::info("done (100%): {} at t = {:.3f} s (max_time {:.3f} s) after {} steps in {} "
-               "({:.3g} sphere-steps/s)",
-               sum.stop_reason, sum.end_time, spec.stop.max_time, sum.steps,
-               duration_text(sum.wall_time),
-               sum.steps > 0 ? sum.steps * double(solver.sphere_count()) / sum.wall_time : 0.0);
+  spdlog::info(
+      "done (100%): {} at t = {:.3f} s (max_time {:.3f} s) after {} steps in {} "
+      "({:.3g} sphere-steps/s)",
+      sum.stop_reason, sum.end_time, spec.stop.max_time, sum.steps, duration_text(sum.wall_time),
+      sum.steps > 0 ? sum.steps * double(solver.sphere_count()) / sum.wall_time : 0.0);
   return sum;
 }
 

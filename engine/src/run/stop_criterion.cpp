@@ -50,8 +50,8 @@ ProgressEstimate estimate_progress(double time, double max_time, double expected
     p.percent = 99;
     p.wall_left = (max_time - time) * wall_per_sim_s;
     p.at_most = true;
-    p.basis = fmt::format("past the usual end t = {:.2f} s; max_time {:.2f} s", expected_end,
-                          max_time);
+    p.basis =
+        fmt::format("past the usual end t = {:.2f} s; max_time {:.2f} s", expected_end, max_time);
   } else {
     p.percent = 100 * time / max_time;
     p.wall_left = (max_time - time) * wall_per_sim_s;
@@ -73,9 +73,10 @@ std::string rest_outlook(const StopSpec& s, StopCriterion::Phase phase, double t
       return fmt::format("stops at rest ({}, not before t = {:g} s), usually well before max_time",
                          rule, s.min_time);
     case P::kWallsNotClear:
-      return fmt::format("stops at rest ({}) once the lifted walls clear the heap, usually well "
-                         "before max_time",
-                         rule);
+      return fmt::format(
+          "stops at rest ({}) once the lifted walls clear the heap, usually well "
+          "before max_time",
+          rule);
     case P::kMoving:
       return fmt::format("stops at rest ({}; now {:.3g} J), usually well before max_time", rule,
                          mean_kinetic_energy);
@@ -83,9 +84,10 @@ std::string rest_outlook(const StopSpec& s, StopCriterion::Phase phase, double t
       const double stop = std::min(rest_since + s.rest_hold, s.max_time);
       const double left = std::max(0.0, stop - time) * wall_per_sim_s;
       const long n = std::isfinite(left) ? std::lround(left) : -1;
-      return fmt::format("at rest since t = {:.3f} s: stops at t = {:.3f} s ({}) unless it moves "
-                         "again",
-                         rest_since, stop, n < 0 ? "?" : fmt::format("about {}s left", n));
+      return fmt::format(
+          "at rest since t = {:.3f} s: stops at t = {:.3f} s ({}) unless it moves "
+          "again",
+          rest_since, stop, n < 0 ? "?" : fmt::format("about {}s left", n));
     }
   }
   return "";

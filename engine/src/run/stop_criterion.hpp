@@ -17,7 +17,7 @@ class StopCriterion {
   // What the last check() found, for the progress line: why the run has not stopped for rest.
   enum class Phase { kNoRestStop, kTooEarly, kWallsNotClear, kMoving, kResting };
   Phase phase() const { return phase_; }
-  double rest_since() const { return rest_since_; }  // < 0: not at rest
+  double rest_since() const { return rest_since_; }        // < 0: not at rest
   double mean_kinetic_energy() const { return mean_ke_; }  // J per clump, at the last check
 
  private:
@@ -39,9 +39,9 @@ std::string rest_outlook(const StopSpec& s, StopCriterion::Phase phase, double t
 // against it, and past it the line says so and gives only the bound max_time sets.
 struct ProgressEstimate {
   double percent = 0;
-  double wall_left = 0;       // s; an upper bound when `at_most`
+  double wall_left = 0;  // s; an upper bound when `at_most`
   bool at_most = false;
-  std::string basis;          // what the percentage is of
+  std::string basis;  // what the percentage is of
 };
 ProgressEstimate estimate_progress(double time, double max_time, double expected_end,
                                    double wall_per_sim_s);

@@ -136,7 +136,8 @@ Variety load_variety(const std::filesystem::path& dir, const std::filesystem::pa
                           : json::object();
   v.has_volume_scale = j.contains("volume_scale");
   if (scales.contains("shapes_sha256"))
-    v.volume_scale_shapes_sha256 = need_string(scales, "shapes_sha256", vf, "volume_scale.shapes_sha256");
+    v.volume_scale_shapes_sha256 =
+        need_string(scales, "shapes_sha256", vf, "volume_scale.shapes_sha256");
   std::set<std::string> names;
   for (size_t n = 0; n < list.size(); ++n) {
     VarietyTemplate t;
@@ -228,10 +229,10 @@ Variety load_variety(const std::filesystem::path& dir, const std::filesystem::pa
   // Size distribution (declared; the engine samples it only when enabled).
   if (j.contains("size_distribution")) {
     const json& d = need(j, "size_distribution", vf, "size_distribution", json::value_t::object);
-    allow_only(d,
-               {"enabled", "distribution", "quantity", "mean", "relative_sd", "truncate_at_sd",
-                "source"},
-               vf, "size_distribution");
+    allow_only(
+        d,
+        {"enabled", "distribution", "quantity", "mean", "relative_sd", "truncate_at_sd", "source"},
+        vf, "size_distribution");
     if (d.contains("enabled"))
       v.size.enabled =
           need(d, "enabled", vf, "size_distribution.enabled", json::value_t::boolean).get<bool>();

@@ -20,8 +20,10 @@ TEST_CASE("options take --opt=value and come before or after the positionals", "
                              " --static-friction=0.3 --rolling-friction 0.05 --seed=1";
   const auto a = w.repose("prepare " + common + " --out=" + w.path("a.json"));
   REQUIRE(a.exit_code == 0);
-  const auto b = w.repose("prepare --out " + w.path("b.json") + " --seed 1 --rolling-friction=0.05 "
-                          "--static-friction 0.3 --container " + kBox + " --variety=" + kVariety);
+  const auto b = w.repose("prepare --out " + w.path("b.json") +
+                          " --seed 1 --rolling-friction=0.05 "
+                          "--static-friction 0.3 --container " +
+                          kBox + " --variety=" + kVariety);
   REQUIRE(b.exit_code == 0);
   CHECK(w.read("a.json") == w.read("b.json"));
 
@@ -50,9 +52,8 @@ TEST_CASE("a misspelt option is refused by name, with the closest one suggested"
 
 TEST_CASE("usage errors go to stderr with exit 2; help to stdout with exit 0", "[cli]") {
   cli::Workdir w("cli_usage");
-  for (const char* cmd : {"simulate", "bench", "prepare", "measure", "fit", "solve",
-                          "discrepancy", "shapes", "audit", "effects", "variety check",
-                          "variety new"}) {
+  for (const char* cmd : {"simulate", "bench", "prepare", "measure", "fit", "solve", "discrepancy",
+                          "shapes", "audit", "effects", "variety check", "variety new"}) {
     INFO(cmd);
     const auto help = w.repose(std::string(cmd) + " --help");
     CHECK(help.exit_code == 0);

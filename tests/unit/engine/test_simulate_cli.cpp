@@ -63,6 +63,7 @@ TEST_CASE("simulate writes a result file; the same seed gives the same heap", "[
   REQUIRE(run_cli(run.string() + " --out " + (dir / "a").string()) == 0);
   REQUIRE(run_cli(run.string() + " --out " + (dir / "b").string()) == 0);
   CHECK(fs::exists(dir / "a" / "snapshots.xdmf"));
+  CHECK(fs::exists(dir / "a" / "final.xdmf"));
   const auto a = repose::measure::read_state(dir / "a" / "result.h5", "final");
   const auto b = repose::measure::read_state(dir / "b" / "result.h5", "final");
   REQUIRE(a.clump_count() == 120);
@@ -93,8 +94,8 @@ TEST_CASE("simulate: bad input exits 2 naming file and field, and writes nothing
   CHECK_THAT(err, Catch::Contains("--out"));
   // --threads that a cast to int would wrap.
   const auto ok = write_run(dir / "ok", small_run(0.4));
-  CHECK(run_cli(ok.string() + " --out " + (dir / "out").string() + " --threads 4294967297",
-                &err) == 2);
+  CHECK(run_cli(ok.string() + " --out " + (dir / "out").string() + " --threads 4294967297", &err) ==
+        2);
   CHECK_THAT(err, Catch::Contains("--threads"));
   // A count that would wrap to 1 clump, attempts that would make an empty heap.
   for (const auto& [key, value] :
@@ -103,8 +104,8 @@ TEST_CASE("simulate: bad input exits 2 naming file and field, and writes nothing
     k["insertions"][0][key] = value;
     const auto bad = write_run(dir / key, k);
     CHECK(run_cli(bad.string() + " --out " + (dir / "out").string(), &err) == 2);
-    CHECK_THAT(err, Catch::Contains(bad.string()) &&
-                        Catch::Contains(std::string("insertions[0].") + key));
+    CHECK_THAT(
+        err, Catch::Contains(bad.string()) && Catch::Contains(std::string("insertions[0].") + key));
   }
   // 1e999 cannot be held by json: written as text, it exits 2 naming the field, not nlohmann's
   // raw out_of_range (exit 1).
@@ -162,22 +163,22 @@ TEST_CASE("a run removes the temporaries a killed run of its folder left, not a 
   const fs::path out = dir / "out";
   fs::create_directories(out);
   const std::string live = std::to_string(::getpid());
-  for (const std::string& name : {std::string(".result.h5.tmp.999999999"),
-                                  std::string(".snapshots.xdmf.tmp.999999999"),
-                                  ".result.h5.tmp." + live})
+  for (const std::string& name :
+       {std::string(".result.h5.tmp.999999999"), std::string(".snapshots.xdmf.tmp.999999999"),
+        ".result.h5.tmp." + live})
     std::ofstream(out / name) << "half";
   std::string err;
   REQUIRE(run_cli(run.string() + " --out " + out.string(), &err) == 0);
   CHECK_FALSE(fs::exists(out / ".result.h5.tmp.999999999"));
   CHECK_FALSE(fs::exists(out / ".snapshots.xdmf.tmp.999999999"));
   CHECK(fs::exists(out / (".result.h5.tmp." + live)));  // this test's own: still running
-  CHECK_THAT(err, Catch::Contains(".result.h5.tmp.999999999") &&
-                      Catch::Contains("no longer running"));
+  CHECK_THAT(err,
+             Catch::Contains(".result.h5.tmp.999999999") && Catch::Contains("no longer running"));
   CHECK(fs::exists(out / "result.h5"));
   fs::remove_all(dir);
 }
 
-TEST_CASE("the XDMF index points at snapshot datasets that exist with its dimensions",
+TEST_CASE("the XDMF indexes point at state datasets that exist with their dimensions",
           "[engine][cli]") {
   const fs::path dir = support::scratch_path("sim_xdmf");
   fs::remove_all(dir);
@@ -185,50 +186,56 @@ TEST_CASE("the XDMF index points at snapshot datasets that exist with its dimens
   j["output"]["snapshot_interval"] = 0.1;
   const auto run = write_run(dir, j);
   REQUIRE(run_cli(run.string() + " --out " + (dir / "out").string()) == 0);
-  std::ifstream in(dir / "out" / "snapshots.xdmf");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const auto doc = support::parse_xml(ss.str());
-  const auto grids = doc->first("Xdmf")->first("Domain")->all("Grid");
-  REQUIRE(grids.size() == 2);  // spheres, walls
-  H5::Exception::dontPrint();
-  H5::H5File h5((dir / "out" / "result.h5").string(), H5F_ACC_RDONLY);
-  const std::string key = "result.h5:/";
-  int steps = 0, items = 0;
-  for (const auto* step : grids[0]->all("Grid")) {
-    const auto* topo = step->first("Topology");
-    const std::string ref = topo->first("DataItem")->text;  // .../snapshots/<i>/sphere_vertex
-    const std::string group = ref.substr(key.size(), ref.rfind('/') - key.size());
-    const auto state = repose::measure::read_state(dir / "out" / "result.h5", group);
-    const int m = static_cast<int>(state.sphere_count());
-    CHECK(std::stoi(topo->get("NumberOfElements")) == m);
-    // Every HDF item of the step: the dataset exists with the item's dimensions.
-    std::vector<const support::XmlNode*> data{topo->first("DataItem"),
-                                              step->first("Geometry")->first("DataItem")};
-    for (const auto* a : step->all("Attribute")) data.push_back(a->first("DataItem"));
-    for (const auto* d : data) {
-      INFO(d->text);
-      REQUIRE(d->text.rfind(key, 0) == 0);
-      H5::DataSet ds = h5.openDataSet(d->text.substr(key.size() - 1));
-      H5::DataSpace space = ds.getSpace();
-      std::vector<hsize_t> dims(space.getSimpleExtentNdims());
-      space.getSimpleExtentDims(dims.data());
-      std::string text;
-      for (size_t k = 0; k < dims.size(); ++k) text += (k ? " " : "") + std::to_string(dims[k]);
-      if (d == topo->first("DataItem")) {
-        CHECK(d->get("Dimensions") == std::to_string(m));  // 0..M-1
-        std::vector<int> v(m);
-        ds.read(v.data(), H5::PredType::NATIVE_INT);
-        for (int k = 0; k < m; ++k) CHECK(v[k] == k);
+  // Both indexes: of the snapshots, and of the final state that every run writes.
+  const auto check_index = [&](const std::string& index) {
+    INFO(index);
+    std::ifstream in(dir / "out" / index);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const auto doc = support::parse_xml(ss.str());
+    const auto grids = doc->first("Xdmf")->first("Domain")->all("Grid");
+    REQUIRE(grids.size() == 2);  // spheres, walls
+    H5::Exception::dontPrint();
+    H5::H5File h5((dir / "out" / "result.h5").string(), H5F_ACC_RDONLY);
+    const std::string key = "result.h5:/";
+    int steps = 0, items = 0;
+    for (const auto* step : grids[0]->all("Grid")) {
+      const auto* topo = step->first("Topology");
+      const std::string ref = topo->first("DataItem")->text;  // .../snapshots/<i>/sphere_vertex
+      const std::string group = ref.substr(key.size(), ref.rfind('/') - key.size());
+      const auto state = repose::measure::read_state(dir / "out" / "result.h5", group);
+      const int m = static_cast<int>(state.sphere_count());
+      CHECK(std::stoi(topo->get("NumberOfElements")) == m);
+      // Every HDF item of the step: the dataset exists with the item's dimensions.
+      std::vector<const support::XmlNode*> data{topo->first("DataItem"),
+                                                step->first("Geometry")->first("DataItem")};
+      for (const auto* a : step->all("Attribute")) data.push_back(a->first("DataItem"));
+      for (const auto* d : data) {
+        INFO(d->text);
+        REQUIRE(d->text.rfind(key, 0) == 0);
+        H5::DataSet ds = h5.openDataSet(d->text.substr(key.size() - 1));
+        H5::DataSpace space = ds.getSpace();
+        std::vector<hsize_t> dims(space.getSimpleExtentNdims());
+        space.getSimpleExtentDims(dims.data());
+        std::string text;
+        for (size_t k = 0; k < dims.size(); ++k) text += (k ? " " : "") + std::to_string(dims[k]);
+        if (d == topo->first("DataItem")) {
+          CHECK(d->get("Dimensions") == std::to_string(m));  // 0..M-1
+          std::vector<int> v(m);
+          ds.read(v.data(), H5::PredType::NATIVE_INT);
+          for (int k = 0; k < m; ++k) CHECK(v[k] == k);
+        }
+        CHECK(d->get("Dimensions") == text);
+        CHECK(std::stoi(text) == m);
+        ++items;
       }
-      CHECK(d->get("Dimensions") == text);
-      CHECK(std::stoi(text) == m);
-      ++items;
+      ++steps;
     }
-    ++steps;
-  }
-  CHECK(steps >= 3);  // t = 0, 0.1, 0.2 and the final state
-  CHECK(items == 8 * steps);
-  CHECK(grids[1]->all("Grid").size() == static_cast<size_t>(steps));
+    CHECK(items == 8 * steps);
+    CHECK(grids[1]->all("Grid").size() == static_cast<size_t>(steps));
+    return steps;
+  };
+  CHECK(check_index("snapshots.xdmf") >= 3);  // t = 0, 0.1, 0.2 and the final state
+  CHECK(check_index("final.xdmf") == 1);
   fs::remove_all(dir);
 }

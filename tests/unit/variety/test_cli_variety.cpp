@@ -33,11 +33,14 @@ json read_json(const fs::path& p) {
   return json::parse(in);
 }
 
-void write_json(const fs::path& p, const json& j) { std::ofstream(p) << j.dump(2) << "\n"; }
+void write_json(const fs::path& p, const json& j) {
+  std::ofstream(p) << j.dump(2) << "\n";
+}
 
 }  // namespace
 
-TEST_CASE("repose variety new copies what can be kept and leaves out what cannot", "[variety][cli]") {
+TEST_CASE("repose variety new copies what can be kept and leaves out what cannot",
+          "[variety][cli]") {
   cli::Workdir w("variety_new");
   const fs::path root = copy_data(w);
   const fs::path src = root / "varieties" / "longdan5", dst = root / "varieties" / "zhengdan958";
@@ -77,8 +80,8 @@ TEST_CASE("repose variety new copies what can be kept and leaves out what cannot
                             src.string());
   CHECK(bad.exit_code == 2);
   CHECK(!fs::exists(root / "varieties" / "a b"));
-  const auto nosrc = w.repose("variety new " + (root / "varieties" / "x").string() +
-                              " --from " + (root / "varieties" / "none").string());
+  const auto nosrc = w.repose("variety new " + (root / "varieties" / "x").string() + " --from " +
+                              (root / "varieties" / "none").string());
   CHECK(nosrc.exit_code == 2);
   CHECK(!fs::exists(root / "varieties" / "x"));
 }
