@@ -25,10 +25,11 @@ EDIT
 smoke --dry-run > "$WORK/variety-shapes.log" 2>&1
 n_sim=$(jobs_of simulate "$WORK/variety-shapes.log")
 n_check=$(jobs_of check_variety "$WORK/variety-shapes.log")
-if [ "$n_sim" -ge 18 ] && [ "$n_check" -eq 1 ]; then
-  pass "an edited shapes file (named by variety.json) re-schedules check_variety and $n_sim simulations"
+n_fill=$(jobs_of fill_height "$WORK/variety-shapes.log")
+if [ "$n_sim" -ge 18 ] && [ "$n_check" -eq 1 ] && [ "$n_fill" -eq 1 ]; then
+  pass "an edited shapes file (named by variety.json) re-schedules check_variety, the fill-height check and $n_sim simulations"
 else
-  fail "shapes edit" "expected check_variety and >= 18 simulate jobs, got $n_check and $n_sim"
+  fail "shapes edit" "expected check_variety, fill_height and >= 18 simulate jobs, got $n_check, $n_fill and $n_sim"
 fi
 out=$("$AUDIT" audit "$R" 2>&1); rc=$?
 if [ $rc -ne 0 ] && grep -q "^STALE .*input tests/data/varieties/tiny/kernels.json changed" <<<"$out"; then

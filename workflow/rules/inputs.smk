@@ -9,6 +9,27 @@ def prepare_sets(wildcards):
     return sets.get("all", []) + sets.get(run_container(wildcards), [])
 
 
+# ---- rules/design.smk
+
+def fill_calibration():
+    """variety.json's fill_calibration (container, count, target_height_m), or None."""
+    return load_json(os.path.join(variety_dir(), "variety.json"), "variety").get("fill_calibration")
+
+
+def fill_container():
+    return (fill_calibration() or {}).get("container", "acrylic_box")
+
+
+def fill_sets(wildcards):
+    """The config's edits of that container's runs, then the fill's own: its kernel count, and a
+    stop soon after the fill is recorded (when the walls start to move, well before 1 s)."""
+    sets = config["prepare"]["set"]
+    own = ["stop.max_time=1.0"]
+    if fill_calibration():
+        own.append(f"insertions.0.count={int(fill_calibration()['count'])}")
+    return sets.get("all", []) + sets.get(fill_container(), []) + own
+
+
 # ---- rules/verify.smk
 
 def all_runs(name):

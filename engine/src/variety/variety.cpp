@@ -9,6 +9,7 @@
 
 #include "io/json_file.hpp"
 #include "repose/error.hpp"
+#include "repose/input_limits.hpp"
 
 namespace repose::variety {
 namespace {
@@ -115,7 +116,7 @@ Variety load_variety(const std::filesystem::path& dir, const std::filesystem::pa
   if (!j.is_object()) throw InputError(vf, "", "must be a JSON object");
   allow_only(j,
              {"name", "description", "material", "shapes", "measured", "mix", "size_distribution",
-              "volume_scale", "notes", "source"},
+              "volume_scale", "fill_calibration", "notes", "source"},
              vf, "");
   v.name = need_string(j, "name", vf, "name");
   if (j.contains("description"))
@@ -249,6 +250,27 @@ Variety load_variety(const std::filesystem::path& dir, const std::filesystem::pa
           need_positive(d, "truncate_at_sd", vf, "size_distribution.truncate_at_sd");
     if (v.size.mean - v.size.truncate_at_sd * v.size.mean * sd <= 0)
       throw InputError(vf, "size_distribution", "the truncated distribution reaches sizes <= 0");
+  }
+
+  // The counted fill the volume scales are calibrated against (the workflow's fill_height rule).
+  if (j.contains("fill_calibration")) {
+    const std::string at = "fill_calibration";
+    const json& f = need(j, at, vf, at, json::value_t::object);
+    allow_only(f, {"container", "count", "target_height_m", "source"}, vf, at);
+    FillCalibration fc;
+    fc.container = need_string(f, "container", vf, at + ".container");
+    const double count = need_positive(f, "count", vf, at + ".count");
+    if (count != std::floor(count) || count > static_cast<double>(kMaxClumpCount))
+      throw InputError(vf, at + ".count",
+                       fmt::format("{} is not a whole number of kernels in 1..{}", count,
+                                   kMaxClumpCount));
+    fc.count = static_cast<long>(count);
+    fc.target_height = need_positive(f, "target_height_m", vf, at + ".target_height_m");
+    if (fc.target_height > 10)
+      throw InputError(vf, at + ".target_height_m",
+                       fmt::format("{} m is not a fill height in a laboratory container",
+                                   fc.target_height));
+    v.fill = fc;
   }
 
   v.measured = read_measured_csv(file_inside(dir, j, "measured", vf));

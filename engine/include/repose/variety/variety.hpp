@@ -48,6 +48,13 @@ struct ObservableSummary {
   double mean = 0, sd = 0;  // sd with n - 1 (0 when n = 1)
 };
 
+// A counted fill whose height the volume scales reproduce (docs/varieties.md, step 6).
+struct FillCalibration {
+  std::string container;  // container file stem, e.g. acrylic_box
+  long count = 0;         // kernels poured
+  double target_height = 0;  // m, what `count` real kernels reach at the variety's bulk density
+};
+
 struct Variety {
   std::filesystem::path dir;
   std::string name, description, material;
@@ -58,6 +65,7 @@ struct Variety {
   // shapes_sha256 names that file's bytes, so `repose variety check` can tell a stale scale.
   bool has_volume_scale = false;
   std::optional<std::string> volume_scale_shapes_sha256;
+  std::optional<FillCalibration> fill;
   std::vector<MixEntry> mix;
   SizeDistribution size;
   std::vector<Measurement> measured;
