@@ -3,8 +3,8 @@
 #   snakemake --profile workflow/profiles/slurm \
 #     --default-resources slurm_account=<account> slurm_partition=<partition>
 # Run it from a login node, in a checkout on a file system the compute nodes share, after
-# building the engine there (bash scripts/reproduce.sh --build-only). Not tested here: the
-# development machine has no SLURM.
+# building the engine there (bash scripts/reproduce.sh --build-only). Run end to end on a
+# one-node SLURM cluster (studies/slurm-smoke), not yet on a multi-node one.
 slurm: true
 jobs: 100                 # at most this many jobs queued or running at once
 latency-wait: 60          # shared file systems show outputs late
