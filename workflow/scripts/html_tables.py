@@ -1,5 +1,8 @@
-"""Numbers and tables as HTML for the report's sections."""
+"""Numbers and tables as HTML for the report's sections: one helper per kind of number (p-values,
+quantities in their display unit, fitted equations, points outside the design) and one verdict
+colour rule, so that every section and figure says them the same way."""
 import html
+import re
 
 
 def fmt(v, digits=2):
@@ -25,7 +28,8 @@ def table(head, rows, left=1):
 
 
 def p_text(p):
-    """A p-value for a table: three decimals, "< 0.001" below that; never "0.000"."""
+    """A p-value for a table: "< 0.001" below 0.001, never "0.000"; two significant figures
+    below 0.01 (0.0068 stays apart from a threshold of 0.0071), three decimals above."""
     if p is None or p == "":
         return "–"
     try:
@@ -34,13 +38,55 @@ def p_text(p):
         return html.escape(str(p))
     if x != x:
         return "–"
-    return "< 0.001" if x < 0.001 else f"{x:.3f}"
+    if x < 0.001:
+        return "< 0.001"
+    return f"{x:.2g}" if x < 0.01 else f"{x:.3f}"
 
 
 def p_clause(p):
     """A p-value in a sentence: "p = 0.012", "p < 0.001"."""
     t = p_text(p)
     return "p " + (t if t.startswith("<") else "= " + t)
+
+
+# The engine's verdict sentences, and the workflow's own notes in JSON artefacts, are plain ASCII
+# ("chi2", "+/-", "alpha/K", "->", "mu_s") and the engine's bounded-calibration test writes
+# "p = < 0.001"; the report prints them in its own notation.
+_ENGINE_NOTATION = [(re.compile(r"\bchi\^?2\b"), "χ²"), (re.compile(r"\+/-"), "±"),
+                    (re.compile(r"\balpha\b"), "α"), (re.compile(r" -> "), " → "),
+                    (re.compile(r"\bp = <"), "p <"), (re.compile(r"\b(static_friction|mu_s)\b"), "μs"),
+                    (re.compile(r"\b(rolling_friction|mu_r)\b"), "μr")]
+
+
+def engine_text(text):
+    """An engine's verdict sentence in the report's notation, HTML-escaped."""
+    t = str(text)
+    for pattern, repl in _ENGINE_NOTATION:
+        t = pattern.sub(repl, t)
+    return html.escape(t)
+
+
+# One verdict colour rule for the whole report: every finding has a severity, and a section's
+# headline takes the colour of its worst finding, so a green verdict never sits above a red or
+# amber caution that qualifies it. The names are the style sheet's classes.
+SEVERITIES = ("ok", "caution", "bad")
+
+
+def worst(levels):
+    """The worst of some severities ("ok" < "caution" < "bad"); None for none. Unknown names
+    are refused rather than taken for good news."""
+    levels = [lv for lv in levels if lv is not None]
+    for lv in levels:
+        if lv not in SEVERITIES:
+            raise ValueError(f"unknown severity {lv!r} (one of {', '.join(SEVERITIES)})")
+    return max(levels, key=SEVERITIES.index) if levels else None
+
+
+def verdict_html(headline, detail, findings, tag="p"):
+    """A section's verdict: ``headline`` in bold and ``detail`` after it, coloured by the worst
+    of ``findings`` (severities); both strings already HTML."""
+    cls = worst(findings) or "note"
+    return f"<{tag} class={cls}><strong>{headline}</strong>: {detail}</{tag}>"
 
 
 # Display units: (factor from the SI unit, shown unit, decimals). Lengths in mm, energies in mJ
@@ -82,6 +128,17 @@ def equation_text(lhs, coefficients, digits=2):
         else:
             parts.append(("− " if c < 0 else "+ ") + term)
     return f"{lhs} = " + " ".join(parts)
+
+
+OUTSIDE_MARK = "†"
+
+
+def outside_mark(where):
+    """The mark a table puts beside a point outside the design box (``where``: outside_design's
+    words, its tooltip), or "" for a point inside."""
+    if not where:
+        return ""
+    return f' <b class=bad title="outside the design box: {html.escape(where)}">{OUTSIDE_MARK}</b>'
 
 
 def outside_design(x1, x2, box, short=False):
