@@ -6,10 +6,24 @@ import html
 import math
 import statistics
 
-from html_tables import fmt, p_clause, table
+from html_tables import (engine_text, fmt, outside_design, outside_mark, p_clause, table,
+                         verdict_html)
 
 FLANKS = ["cyl_x1_deg", "cyl_x2_deg", "cyl_y1_deg", "cyl_y2_deg"]
-CLASS = {"verified": "ok", "rejected": "bad", "not verified": "bad"}
+# Severity of each outcome (html_tables.worst); an outcome not listed is a red finding.
+SEVERITY = {"verified": "ok", "rejected": "bad", "not verified": "bad"}
+
+
+def calibration_findings(calibration):
+    """The section's findings as (severity, what); its verdict's colour is the worst of them."""
+    outcome = calibration["outcome"]
+    return [(SEVERITY.get(outcome, "bad"), outcome)]
+
+
+def _in_window(x1, x2, window):
+    lo1, hi1, lo2, hi2 = window
+    tol1, tol2 = 1e-6 * (hi1 - lo1), 1e-6 * (hi2 - lo2)
+    return lo1 - tol1 <= x1 <= hi1 + tol1 and lo2 - tol2 <= x2 <= hi2 + tol2
 
 
 def test_text(t):
@@ -42,8 +56,7 @@ def point_text(x1, x2, se, test=None):
 def verdict_text(t):
     if not t:
         return "no bounded test at this point"
-    v = t["verdict"].replace("chi^2", "χ²").replace("static_friction", "μs")
-    return html.escape(v.replace("rolling_friction", "μr"))
+    return engine_text(t["verdict"])
 
 
 def verification_rows(rows):
@@ -139,16 +152,27 @@ def edem_comparison(runs, response, containers, paper4):
     return "\n".join(out)
 
 
-def calibration_section(calibration, runs, response, containers, paper4):
+def calibration_section(calibration, runs, response, containers, paper4, design_box=None):
+    """design_box: roots.json's {"x1": [lo, hi], "x2": [lo, hi]}, to mark a final point that
+    lies outside it."""
     cal = calibration
     final = cal["final"]
-    cls = CLASS.get(cal["outcome"], "note")
-    out = [f"<p class={cls}><b>{html.escape(cal['outcome'])}</b>: "
-           f"{html.escape(cal['reason'])}.</p>"]
+    findings = [level for level, _ in calibration_findings(cal)]
+    out = [verdict_html(html.escape(cal["outcome"]), html.escape(cal["reason"]) + ".", findings)]
+    off = outside_design(final["x1"], final["x2"], design_box) if design_box else ""
+    where = ""
+    if off:
+        windows = [r["round"] for r in cal["rounds"] if _in_window(final["x1"], final["x2"], r["window"])]
+        where = (f" It lies outside the design box ({html.escape(off, quote=False)})"
+                 + (f", inside the window of refinement round {windows[-1]}, whose local surfaces "
+                    "it was solved on." if windows else
+                    ": the design's surfaces are extrapolated there."))
     out.append(f"<p>Final point ({html.escape(final['source'])}): "
-               f"{point_text(final['x1'], final['x2'], final['standard_errors'], final['test'])}."
-               f" Bounded two-angle calibration: {verdict_text(final['test'])}.</p>")
-    out.append("<h4>Verification at the final point</h4>")
+               f"{point_text(final['x1'], final['x2'], final['standard_errors'], final['test'])}"
+               f"{outside_mark(off)}."
+               f" Bounded two-angle calibration: {verdict_text(final['test'])}.{where}</p>")
+    out.append("<h4>Verification at the final point"
+               + (" (outside the design box)" if off else "") + "</h4>")
     out.append(table(["container", "n", "simulated ± sd", "measured ± sd", "error ± u",
                       "error / u", "error %"], verification_rows(final["verification"]))
                if final["verification"] else "<p class=bad>Not verified by simulation.</p>")
@@ -168,7 +192,9 @@ def calibration_section(calibration, runs, response, containers, paper4):
                          f"[{fmt(w[0], 3)}, {fmt(w[1], 3)}] × [{fmt(w[2], 3)}, {fmt(w[3], 3)}]",
                          len(r["grid"]),
                          point_text(r["point"][0], r["point"][1], r["standard_errors"],
-                                    r["test"]),
+                                    r["test"])
+                         + (outside_mark(outside_design(r["point"][0], r["point"][1], design_box))
+                            if design_box else ""),
                          test_text(r["test"]), z])
         out.append("<h4>Refinement rounds</h4>" + table(
             ["round", "centre (μs, μr)", "window μs × μr", "grid points", "point", "test",
@@ -176,8 +202,8 @@ def calibration_section(calibration, runs, response, containers, paper4):
             + "<p class=note>Each round fits a quadratic per container to the runs inside its "
               "window only (its grid, and every earlier run there), solves the bounded "
               "calibration inside the window and the admissible region, and verifies the point "
-              "by direct simulation. Figure <a href=\"#fig-calibration_path\">calibration "
-              "path</a> draws it.</p>")
+              "by direct simulation; † marks a point outside the design box. Figure "
+              "<a href=\"#fig-calibration_path\">calibration path</a> draws it.</p>")
     out.append("<h4>Cross-engine check: the design against the paper's EDEM model</h4>")
     out.append(edem_comparison(runs, response, containers, paper4))
     return "\n".join(out)

@@ -2,20 +2,25 @@
 the decision, and every observable's error before and after (docs/discrepancy.md)."""
 import html
 
-from html_tables import display_unit, fmt, qty, table
+from html_tables import (display_unit, engine_text, fmt, outside_design, p_clause, p_text,
+                         qty, table, verdict_html)
 
 
-def _p(v):
-    if v is None:
-        return "–"
-    return f"{v:.2g}" if v >= 1e-3 else (f"{v:.1e}" if v > 0 else "< 1e-300")
+def fmt_sig(v, digits=2):
+    """A threshold (not a p-value) to ``digits`` significant figures."""
+    return "–" if v is None else f"{v:.{digits}g}"
+
+
+# The decision's outcomes that are good news by themselves; any other (untestable, not
+# identifiable, unexplained residual) is a red finding.
+OUTCOME_SEVERITY = {"residual within noise": "ok", "effect chosen": "ok"}
 
 
 def _p_source(gate):
     """Where the gate's p came from; a schema-1 discrepancy.json has only the chi-square tail."""
     if gate.get("p_method") == "parametric bootstrap":
         return (f", from {gate['null_draws']} bootstrap draws; the χ² tail would say "
-                f"{_p(gate['p_chi_square'])}")
+                f"{p_clause(gate['p_chi_square'])}")
     return ""
 
 
@@ -55,7 +60,7 @@ def _edge_caution(bounds, held_out_before):
                 "a sign that the model lacks an effect. " + todo)
     held = ("" if held_out_before is None else
             f" The held-out observables are off by {fmt(held_out_before)} measured sds (RMS).")
-    return ("<p class=bad><strong>Weak evidence</strong>: no (μs, μr) inside the design box "
+    return ("<p class=caution><strong>Weak evidence</strong>: no (μs, μr) inside the design box "
             f"matches the measured angles, and the point closest to them has {where}: there an "
             "effect the model lacks can be absorbed by μs, μr at the end of their range. "
             f"“Within noise” here does not show that the model is right.{held} {todo}</p>")
@@ -69,20 +74,37 @@ def _step_held(held):
                      f"{h['unbounded_change']:.3g})" for h in held)
 
 
+def _edge_bounds(summary, root_choice, roots):
+    """The design box's bounds the loop's point lies on when it is the closest admissible point
+    (a root or a refined calibration on the edge is an answer, not a compromise)."""
+    kind = root_choice.get("kind", "root")
+    if kind in ("root", "refined calibration"):
+        return []
+    return _bounds_held(summary["root"], roots["design_box"], roots.get("admissible", {}))
+
+
+def loop_findings(discrepancy, summary, root_choice, roots):
+    """The section's findings as (severity, what): the decision first, then every caution the
+    section prints below it. The verdict's colour is the worst of them (html_tables.worst)."""
+    outcome = discrepancy["decision"]["outcome"]
+    out = [(OUTCOME_SEVERITY.get(outcome, "bad"), outcome)]
+    if _edge_bounds(summary, root_choice, roots) and outcome == "residual within noise":
+        out.append(("caution", "weak evidence: the point is on the design box's edge"))
+    if summary["outcome"] == "repair rejected":
+        out.append(("bad", "repair rejected"))
+    return out
+
+
 def loop_section(discrepancy, before_after, summary, root_choice, roots):
     """roots: roots.json, for the design box and the admissible region the point is judged in."""
     d, s = discrepancy, summary
     dec = d["decision"]
     root = s["root"]
     kind = root_choice.get("kind", "root")
-    bounds = (_bounds_held(root, roots["design_box"], roots.get("admissible", {}))
-              if kind not in ("root", "refined calibration") else [])
+    bounds = _edge_bounds(s, root_choice, roots)
     caution = bool(bounds) and dec["outcome"] == "residual within noise"
-    # One colour rule: green only for a verdict that no caution below qualifies.
-    cls = ("ok" if dec["outcome"] in ("residual within noise", "effect chosen") and not caution
-           else "bad")
-    out = [f"<p class={cls}><strong>{html.escape(dec['outcome'])}</strong>: "
-           f"{html.escape(dec['verdict'])}</p>"]
+    findings = [level for level, _ in loop_findings(d, s, root_choice, roots)]
+    out = [verdict_html(html.escape(dec["outcome"]), engine_text(dec["verdict"]), findings)]
     if kind == "refined calibration":
         where = f"the refined calibration of round {root_choice['group']}"
         what = ("the bounded two-angle calibration on that round's local surfaces (section "
@@ -95,11 +117,15 @@ def loop_section(discrepancy, before_after, summary, root_choice, roots):
                 "box where the fitted surfaces come closest to the measured angles")
     held = root_choice.get("held", [])
     if held and root_choice.get("held_why", "").startswith("the two angles fix one combination"):
-        what += "; " + html.escape(root_choice["held_why"]) + ", not refitted"
+        what += "; " + engine_text(root_choice["held_why"]) + ", not refitted"
     elif held:
         names = {"static_friction": "μs", "rolling_friction": "μr"}
         what += ("; " + ", ".join(names[h] for h in held) + " held at the admissible region's "
                  "bound, not refitted, which leaves the calibrated angles a degree of freedom each")
+    off = outside_design(root["x1"], root["x2"], roots["design_box"])
+    if off:
+        what += (f"; it lies outside the design box ({html.escape(off, quote=False)}), where the design's "
+                 "surfaces are extrapolated")
     out.append(f"<p class=note>At {where} (μs {root['x1']:.4f}, μr "
                f"{root['x2']:.4f}), {what}. Residual = measured − simulated mean; se from both "
                "sides' replicates. Sensitivities to μs, μr: "
@@ -134,9 +160,9 @@ def loop_section(discrepancy, before_after, summary, root_choice, roots):
     elif d.get("calibration"):  # sensitivities to μs, μr: a refit was made
         how = " by one linear step,"
     out.append(f"<p>χ² at the root {fmt(chi['at_root']['value'])} on {chi['at_root']['dof']} dof "
-               f"(p {_p(chi['at_root']['p'])}); after refitting μs, μr{how} "
+               f"({p_clause(chi['at_root']['p'])}); after refitting μs, μr{how} "
                f"{fmt(chi['after_refit']['value'])} on {chi['after_refit']['dof']} dof "
-               f"(p {_p(chi['after_refit']['p'])}{_p_source(chi['after_refit'])}).</p>")
+               f"({p_clause(chi['after_refit']['p'])}{_p_source(chi['after_refit'])}).</p>")
     if d["error_split"]:
         rows = []
         for e in d["error_split"]:
@@ -159,7 +185,7 @@ def loop_section(discrepancy, before_after, summary, root_choice, roots):
                          None) if aug else None
             rows.append([html.escape(c["parameter"]), fmt(c["delta"], 4),
                          fmt(c["unabsorbed_norm"]), fmt(c["cosine_with_calibration"]),
-                         "yes" if c["identifiable"] else "no", fmt(c["t"]), _p(c["p"]),
+                         "yes" if c["identifiable"] else "no", fmt(c["t"]), p_text(c["p"]),
                          fmt(aug["aic"]) if aug else "–",
                          f"{fmt(theta['change'], 4)} ± {fmt(theta['change_se'], 4)}" if theta else "–"])
         out.append("<h3>Candidate effects</h3>" + table(
@@ -171,7 +197,7 @@ def loop_section(discrepancy, before_after, summary, root_choice, roots):
               + ("in the gate's bootstrap draws (T would be χ²(1) with known weights)"
                  if chi["after_refit"].get("p_method") == "parametric bootstrap"
                  else "from χ²(1)")
-              + f"; a pick needs p below α/K = {_p(dec['candidate_threshold'])} and an AIC gain "
+              + f"; a pick needs p below α/K = {fmt_sig(dec.get('candidate_threshold'))} and an AIC gain "
                 "of at least 2.</p>")
     unmeasured = d.get("unmeasured_candidates", [])
     if unmeasured:

@@ -6,7 +6,7 @@ import base64
 import html
 import os
 
-from html_tables import fmt, p_clause, p_text, table
+from html_tables import fmt, p_clause, p_text, table, worst
 
 HOW = ("<code>bash scripts/prove-loop.sh</code> makes one (the full scale: config/"
        "synthetic_paper.yaml, some 550 runs, some 10 h of a 2-core machine); then "
@@ -66,6 +66,21 @@ def _rate_sentence(effects):
             "often it does.</p>")
 
 
+def synthetic_findings(proof):
+    """The section's findings as (severity, what); its verdict's colour is the worst of them. A
+    null draw flagged by chance is no finding: the null arm is judged as a whole."""
+    if proof is None:
+        return []
+    out = [("ok" if proof["pass"] else "bad", "the proof " + ("passes" if proof["pass"] else "fails"))]
+    n = proof.get("null_draws") or {}
+    if n.get("cases") and not n.get("consistent_with_alpha", True):
+        out.append(("bad", "null draws flagged more often than the gate's level allows"))
+    g = n.get("pooled_gate_chi_square")
+    if n.get("cases") and g and g["p"] < 0.05:
+        out.append(("bad", "the gate statistic runs high on null data"))
+    return out
+
+
 def synthetic_section(proof, proof_path=None, figure_path=None, proof_sha256=None):
     """HTML of the section; ``proof`` is proof.json's content, or None when none was given."""
     if proof is None:
@@ -77,7 +92,8 @@ def synthetic_section(proof, proof_path=None, figure_path=None, proof_sha256=Non
     null_verdict = ("no null draw" if not nulls.get("cases") else
                     f"the null arm ({nulls['cases']} draws) "
                     + ("passes" if nulls.get("pass") else "fails"))
-    head = (f"<p><strong class={'ok' if proof['pass'] else 'bad'}>The proof "
+    cls = worst(level for level, _ in synthetic_findings(proof))
+    head = (f"<p><strong class={cls}>The proof "
             f"{'passes' if proof['pass'] else 'fails'}: {passed} of {len(effects)} hidden effects "
             f"named and repaired; {null_verdict}</strong>")
     out = [head + ". Each case's measured data were made by the engine with a hidden effect "
