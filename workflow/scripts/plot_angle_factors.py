@@ -5,7 +5,7 @@ import statistics
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from figure_style import label, plt, save  # noqa: E402
+from figure_style import SMALL, label, plt, save  # noqa: E402
 from provenance import Job  # noqa: E402
 
 job = Job(snakemake)
@@ -32,6 +32,9 @@ for ax, factor, tag in zip(axes, ("static_friction", "rolling_friction"), "ab"):
     ax.set_xlabel(label(factor))
     ax.set_ylabel(f"repose angle ({p.response}), °")
     ax.set_title(f"({tag}) {label(factor)}")
-    ax.legend(fontsize=7)
+# One legend for both panels, below them: inside a panel it covers points and error bars. The
+# saved figure's tight box takes it in.
+fig.legend(*axes[0].get_legend_handles_labels(), loc="upper center", bbox_to_anchor=(0.5, 0.0),
+           ncol=2, fontsize=SMALL, frameon=False)
 save(fig, snakemake.output.figure)
 job.finish()

@@ -9,7 +9,8 @@ import sys
 import numpy as np
 
 sys.path.insert(0, snakemake.scriptdir)
-from figure_style import label, plt, save  # noqa: E402
+from figure_style import SMALL, label, plt, save  # noqa: E402
+from html_tables import outside_design  # noqa: E402
 from provenance import Job  # noqa: E402
 
 COLOURS = {"acrylic_box": "tab:blue", "aluminium_cylinder": "tab:orange"}
@@ -49,7 +50,7 @@ for c, fit in design_fits.items():
                linestyles="--", linewidths=1.0)
 ax.add_patch(plt.Rectangle((lo1, lo2), hi1 - lo1, hi2 - lo2, fill=False, ec="0.4", lw=1.0))
 ax.annotate("design box", (hi1, hi2), xytext=(-3, -10), textcoords="offset points",
-            fontsize=7, color="0.3", ha="right")
+            fontsize=SMALL, color="0.3", ha="right")
 nc = len(p.containers)
 round_fits = [list(i.round_fits)[k * nc:(k + 1) * nc] for k in range(len(cal["rounds"]))]
 for k, (r, fits) in enumerate(zip(cal["rounds"], round_fits), start=1):
@@ -69,27 +70,33 @@ ax.plot(pts[0, 0], pts[0, 1], "o", color="k", mfc="white", ms=6, label="start (t
 if len(pts) > 1:
     ax.plot(pts[1:-1, 0], pts[1:-1, 1], "o", color="k", ms=4, label="refinement rounds")
 final = cal["final"]
-ax.plot(final["x1"], final["x2"], "*", color="tab:red", ms=13, label=f"final ({cal['outcome']})")
+# A final point outside the design box lies where only a refinement window's surfaces hold.
+off = outside_design(final["x1"], final["x2"], p.design_box, short=True)
+ax.plot(final["x1"], final["x2"], "*", color="tab:red", ms=13,
+        label=f"final ({cal['outcome']})" + (f", outside the design box ({off})" if off else ""))
 cov = final.get("covariance")
 if cov:
     vals, vecs = np.linalg.eigh(np.array(cov))
     t = np.linspace(0, 2 * np.pi, 100)
     ell = vecs @ (np.sqrt(np.maximum(vals, 0))[:, None] * np.array([np.cos(t), np.sin(t)]))
-    ax.plot(final["x1"] + ell[0], final["x2"] + ell[1], color="tab:red", lw=0.8)
+    ax.plot(final["x1"] + ell[0], final["x2"] + ell[1], color="tab:red", lw=0.8,
+            label="final point's 1σ ellipse")
 # Where friction cannot be.
 ax.axhspan(view[2], 0, color="0.85", zorder=0)
 x1max = p.admissible_x1_max
 if view[1] > x1max:
     ax.axvspan(x1max, view[1], color="0.85", zorder=0)
+ax.fill([], [], color="0.85", label=f"inadmissible (μs > {x1max:g} or μr < 0)")
 for c in p.containers:
-    ax.plot([], [], color=COLOURS.get(c, "k"),
-            label=f"{label(c)} = {targets[c]:.2f}° (solid: local, dashed: design)")
+    ax.plot([], [], color=COLOURS.get(c, "k"), label=f"{label(c)} = {targets[c]:.2f}°")
+ax.plot([], [], color="k", lw=1.2, label="a round's local surface (solid)")
+ax.plot([], [], color="k", lw=1.0, ls="--", label="the design's surface (dashed)")
 ax.set_xlim(view[0], view[1])
 ax.set_ylim(view[2], view[3])
 ax.set_xlabel(label("static_friction"))
 ax.set_ylabel(label("rolling_friction"))
-ax.set_title("Calibration path: where each surface meets its measured angle", fontsize=9)
+ax.set_title("Calibration path: where each surface meets its measured angle")
 # Below the axes: inside, it would cover the windows and contours it explains.
-ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2, frameon=False)
+ax.legend(fontsize=SMALL, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2, frameon=False)
 save(fig, snakemake.output.figure)
 job.finish()

@@ -7,7 +7,7 @@ import math
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from figure_style import plt, save  # noqa: E402
+from figure_style import MAX_WIDTH_IN, SMALL, plt, save  # noqa: E402
 from provenance import Job  # noqa: E402
 
 job = Job(snakemake)
@@ -17,7 +17,9 @@ with open(snakemake.input.summary) as f:
     summary = json.load(f)
 rows.sort(key=lambda r: (r["role"] != "calibrated", r["container"], r["observable"]))
 names = [f"{r['container'].replace('_', ' ')}\n{r['observable'].replace('_', ' ')}" for r in rows]
-fig, ax = plt.subplots(figsize=(max(5, 1.0 * len(rows) + 1.5), 3.6))
+# An inch an observable up to the report's width; past it the labels turn to fit.
+want = 1.0 * len(rows) + 1.5
+fig, ax = plt.subplots(figsize=(min(MAX_WIDTH_IN, max(5, want)), 3.8))
 x = list(range(len(rows)))
 added = summary["added"] is not None
 for k, (label, colour, shift) in enumerate((("before", "0.55", -0.2), ("after", "tab:red", 0.2))):
@@ -35,11 +37,11 @@ ax.axhline(0, color="k", lw=0.8)
 n_cal = sum(r["role"] == "calibrated" for r in rows)
 if 0 < n_cal < len(rows):
     ax.axvline(n_cal - 0.5, color="k", lw=0.6, ls=":")
-    ax.text(n_cal - 0.45, ax.get_ylim()[1], " held out", va="top", fontsize=7)
+    ax.text(n_cal - 0.45, ax.get_ylim()[1], " held out", va="top", fontsize=SMALL)
 ax.set_xticks(x)
-ax.set_xticklabels(names, fontsize=6)
+ax.set_xticklabels(names, fontsize=SMALL, **({"rotation": 35, "ha": "right"} if want > MAX_WIDTH_IN else {}))
 ax.set_ylabel("(simulated − measured) / measured sd")
-ax.set_title(f"closing the loop: {summary['outcome']}", fontsize=9)
-ax.legend(fontsize=7)
+ax.set_title(f"closing the loop: {summary['outcome']}")
+ax.legend(fontsize=SMALL)
 save(fig, snakemake.output.figure)
 job.finish()

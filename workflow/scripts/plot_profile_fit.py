@@ -4,7 +4,7 @@ import json
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from figure_style import label, plt, save  # noqa: E402
+from figure_style import plt, save  # noqa: E402
 from provenance import Job  # noqa: E402
 
 job = Job(snakemake)

@@ -6,7 +6,7 @@ import sys
 import h5py
 
 sys.path.insert(0, snakemake.scriptdir)
-from figure_style import label, plt, save  # noqa: E402
+from figure_style import SMALL, label, plt, save  # noqa: E402
 from html_tables import display_unit  # noqa: E402
 from provenance import Job  # noqa: E402
 
@@ -41,7 +41,7 @@ for ax, c in zip(axes[0], p.containers):
     ax.set_xlabel("time, s")
     ax.set_ylabel(f"rotational kinetic energy, {unit}" if q == "rotational_ke"
                   else f"contacts with the {p.bottom_wall} plate")
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=SMALL)
 fig.suptitle(f"Effect of {label(factor_name)} on "
              f"{'rotational kinetic energy' if q == 'rotational_ke' else 'the contact number'}")
 save(fig, snakemake.output.figure)

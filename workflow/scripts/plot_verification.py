@@ -4,7 +4,7 @@ import csv
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from figure_style import label, plt, save  # noqa: E402
+from figure_style import SMALL, label, plt, save  # noqa: E402
 from html_tables import outside_design  # noqa: E402
 from provenance import Job  # noqa: E402
 
@@ -45,10 +45,10 @@ for j, r in enumerate(paper):
     names.append(f"paper group {r['group']}\nμs={r['static_friction']}\nμr={r['rolling_friction']}")
 if not rows:
     ax.text(0.5, 0.5, "no admissible root group in this run", transform=ax.transAxes, ha="center")
-ax.set_xticks(range(len(names)), names, fontsize=7)
+ax.set_xticks(range(len(names)), names, fontsize=SMALL)
 ax.set_xlim(-0.6, max(len(names), 1) - 0.4)
 ax.set_ylabel(f"repose angle ({resp}), °")
 ax.set_title(f"Verification, {label(c)}")
-ax.legend(fontsize=7, loc="best")
+ax.legend(fontsize=SMALL, loc="best")
 save(fig, snakemake.output.figure)
 job.finish()

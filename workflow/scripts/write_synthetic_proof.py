@@ -24,7 +24,7 @@ import json
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from figure_style import plt, save  # noqa: E402
+from figure_style import MAX_WIDTH_IN, SMALL, plt, save  # noqa: E402
 from proof_statistics import binomial_tail, chi_square_upper_tail, clopper_pearson  # noqa: E402
 from provenance import Job, atomic_output, write_json  # noqa: E402
 from report_synthetic import synthetic_section  # noqa: E402
@@ -106,7 +106,9 @@ proof = {"schema": "repose.synthetic_proof/2", "held_out_ratio_max": ratio_max,
          and null_draws["pass"]}
 write_json(snakemake.output.proof, proof)
 
-fig, ax = plt.subplots(figsize=(1.6 * len(cases) + 2, 3.2))
+# 1.6 inches a case up to the report's width; past it the labels turn to fit.
+want = 1.6 * len(cases) + 2
+fig, ax = plt.subplots(figsize=(min(MAX_WIDTH_IN, want), 3.6))
 for k, c in enumerate(cases):
     h = c["held_out_rms_normalised_error"]
     ax.bar(k - 0.2, h["before"] or 0, 0.4, color="0.55", label="before the loop" if k == 0 else None)
@@ -117,9 +119,11 @@ for k, c in enumerate(cases):
                 label=f"{ratio_max:g} × before" if k == 0 else None)
 ax.set_xticks(range(len(cases)))
 ax.set_xticklabels([f"{c['case']}\nhidden: {c['hidden']['effect']}\nchosen: {c['chosen'] or '–'}"
-                    for c in cases], fontsize=7)
+                    for c in cases], fontsize=SMALL,
+                   **({"rotation": 30, "ha": "right"} if want > MAX_WIDTH_IN else {}))
 ax.set_ylabel("held-out RMS error / measured sd")
-ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.0, 1.0))
+# Below the axes, not beside them: beside, the legend would widen the figure past the report's.
+ax.legend(fontsize=SMALL, loc="upper center", bbox_to_anchor=(0.5, -0.3), ncol=3, frameon=False)
 save(fig, snakemake.output.figure)
 
 # The page is the report's section (report_synthetic.py), so the two never tell it differently;
