@@ -1,28 +1,34 @@
 """Rule report: results/<variety>/report/index.html, one self-contained page (images embedded,
 style inlined): the paper's Tables 2, 4, 5, Eqs. (6)-(7), root groups and verification beside
 this run's values; closing the loop, and its proof on synthetic data when the config names one;
-the figures; stage timings from the benchmark files; provenance."""
+the figures; stage timings from the benchmark files; provenance.
+
+The page is the jinja2 template report/template.html, rendered with autoescape on: this script
+gathers the values as text (tables as head, rows and the number of left-aligned label columns)
+and the template escapes them. The closing-the-loop, calibration and synthetic-proof sections
+are HTML fragments made by their own modules (report_loop, report_calibration,
+report_synthetic), which escape what they take from artefacts, and are passed as Markup."""
 import base64
 import csv
 import glob
-import html
 import json
 import os
 import platform
 import statistics
-import string
 import subprocess
 import sys
 
 import yaml
+from markupsafe import Markup
 
 sys.path.insert(0, snakemake.scriptdir)
-from html_tables import (TERM_NAMES, equation_text, fmt, outside_design, p_clause,  # noqa: E402
-                         p_text, table)
+from html_tables import (OUTSIDE_MARK, TERM_NAMES, equation_text, fmt, outside_design,  # noqa: E402
+                         p_clause, p_text)
 from provenance import Job, atomic_output, engine_identity, utc_now  # noqa: E402
-from report_calibration import calibration_section  # noqa: E402
-from report_loop import loop_section  # noqa: E402
-from report_synthetic import synthetic_section  # noqa: E402
+from report_calibration import calibration_findings, calibration_section  # noqa: E402
+from report_loop import loop_findings, loop_section  # noqa: E402
+from report_page import render_page, table, verdict_line  # noqa: E402
+from report_synthetic import synthetic_findings, synthetic_section  # noqa: E402
 
 job = Job(snakemake)
 i, p = snakemake.input, snakemake.params
@@ -83,12 +89,10 @@ fits = {c: json.load(open(path)) for c, path in zip(p.containers, i.fits)}
 paper_eq = {r["container"]: r for r in read_csv(i.paper_equations)}
 roots = json.load(open(i.roots))
 box = roots["design_box"]
-eq_html = [f"<p>Each container's angle is fitted as a full quadratic in x1 = μs, the kernel–kernel "
-           f"static friction coefficient, and x2 = μr, the kernel–kernel rolling friction "
-           f"coefficient, both in their own (uncoded) units over the design box μs "
-           f"{box['x1'][0]:g}–{box['x1'][1]:g}, μr {box['x2'][0]:g}–{box['x2'][1]:g}; θ is the "
-           f"repose angle (response <code>{html.escape(p.response)}</code>) in degrees. "
-           "Outside the box the equations are extrapolations.</p>"]
+box_text = {k: [f"{v:g}" for v in box[k]] for k in ("x1", "x2")}
+# Eqs. (6)-(7): x1 = mu_s and x2 = mu_r in their own units (repose fit regresses on the design's
+# values as they are; docs/analysis.md), so the coefficients apply to the raw coefficients.
+equations = []
 for c, fit in fits.items():
     srf = fit["surface"]
     pe = paper_eq.get(c)
@@ -100,22 +104,25 @@ for c, fit in fits.items():
     lof = srf.get("lack_of_fit")
     lof_txt = (f"lack of fit F({lof['df_lack_of_fit']}, {lof['df_pure_error']}) = {fmt(lof['f'])}, "
                f"{p_clause(lof['p'])}" if lof and lof.get("f") is not None else "lack-of-fit test: not available (no replicates)")
-    lines = [f"this run: {equation_text('θ', srf['coefficients'])}"]
+    short = c.split("_")[-1]  # θ_box, θ_cylinder
+
+    def line(who, coefficients):
+        rhs = equation_text("θ", coefficients).split(" = ", 1)[1]
+        return Markup("{}: θ<sub>{}</sub> = {}").format(who, short, rhs)
+    lines = [line("this run", srf["coefficients"])]
     if pe:
-        lines.append(f"paper, Eq. ({pe['equation']}): "
-                     + equation_text("θ", [pe[t] for t in PAPER_TERMS]))
-    eq_html.append(f"<h3>{html.escape(c)} (Eq. {pe['equation'] if pe else '–'})</h3>"
-                   + "".join(f"<p class=eq>{html.escape(line)}</p>" for line in lines)
-                   + table(["term", "paper", "this run", "SE", "p"], rows)
-                   + f"<p class=note>R² = {fmt(srf['r_squared'], 4)}, adjusted {fmt(srf['adjusted_r_squared'], 4)}, "
-                     f"n = {srf['observations']} at {srf['distinct_points']} points; {lof_txt}.</p>")
-equations = "\n".join(eq_html)
+        lines.append(line(f"paper, Eq. ({pe['equation']})", [pe[t] for t in PAPER_TERMS]))
+    equations.append({"container": c, "number": pe["equation"] if pe else "–", "lines": lines,
+                      "terms": table(["term", "paper", "this run", "SE", "p"], rows),
+                      "r2": fmt(srf["r_squared"], 4), "r2_adjusted": fmt(srf["adjusted_r_squared"], 4),
+                      "n": srf["observations"], "points": srf["distinct_points"],
+                      "lack_of_fit": lof_txt})
 
 paper5 = read_csv(i.paper_table5)
 ROW_NAMES = [("factor_a", "static_friction"), ("factor_b", "rolling_friction"),
              ("interaction", "interaction"), ("model", "model"), ("error", "error"),
              ("corrected_total", "corrected_total")]
-an_html = []
+anova = []
 for c, fit in fits.items():
     rows = []
     for key, name in ROW_NAMES:
@@ -123,9 +130,8 @@ for c, fit in fits.items():
         pr = next((r for r in paper5 if r["container"] == c and r["source"] == name), {})
         rows.append([name.replace("_", " "), pr.get("df", "–"), fmt(pr.get("ss"), 3), pr.get("significance", "") or "",
                      a["df"], fmt(a["ss"], 3), fmt(a["ms"], 3), fmt(a["f"]), p_text(a["p"])])
-    an_html.append(f"<h3>{html.escape(c)}</h3>" + table(
-        ["source", "paper df", "paper SS", "paper sig.", "df", "SS", "MS", "F", "p"], rows))
-anova = "\n".join(an_html)
+    anova.append({"container": c, "table": table(
+        ["source", "paper df", "paper SS", "paper sig.", "df", "SS", "MS", "F", "p"], rows)})
 
 paper_roots = read_csv(i.paper_roots)
 rows = []
@@ -140,12 +146,10 @@ for g in range(max(len(roots["roots"]), len(paper_roots))):
                  ("yes" if r["admissible"] else "no") if r else "–",
                  ("yes" if r["inside_design_box"] else "no") if r else "–",
                  fmt(r["condition_number"], 1) if r else "–"])
-targets = "; ".join(f"{html.escape(t['container'])} {fmt(t['mean'])} ± {fmt(t['sd'])} (n = {t['n']})"
+targets = "; ".join(f"{t['container']} {fmt(t['mean'])} ± {fmt(t['sd'])} (n = {t['n']})"
                     for t in roots["targets"])
-root_html = (table(["group", "paper (μs, μr)", "paper kept", "this run (μs, μr)", "SE (μs, μr)",
+root_table = table(["group", "paper (μs, μr)", "paper kept", "this run (μs, μr)", "SE (μs, μr)",
                     "admissible", "inside design box", "condition"], rows)
-             + "<p class=note>Groups are numbered as the paper prints them on the left and in roots.json's "
-               "order (μs descending) on the right; the two need not pair up. Targets: " + targets + ".</p>")
 
 ver = read_csv(i.verification)
 paper_ver = read_csv(i.paper_verification)
@@ -153,37 +157,30 @@ rows, outside = [], 0
 for r in ver:
     where = outside_design(r["static_friction"], r["rolling_friction"], box, short=True)
     outside += bool(where)
-    rows.append([r["root_group"], f"({fmt(r['static_friction'], 3)}, {fmt(r['rolling_friction'], 3)})"
-                 + (" <b class=bad title=\"outside the design box\">†</b>" if where else ""),
+    point = f"({fmt(r['static_friction'], 3)}, {fmt(r['rolling_friction'], 3)})"
+    rows.append([r["root_group"],
+                 Markup("{} <b class=bad title=\"outside the design box: {}\">{}</b>").format(
+                     point, where, OUTSIDE_MARK) if where else point,
                  r["container"], r["n"], f"{fmt(r['simulated_mean'])} ± {fmt(r['simulated_sd'])}",
                  fmt(r["measured_mean"]), f"{fmt(r['error'])} ± {fmt(r['error_uncertainty'])}",
                  fmt(r["relative_error_percent"]),
-                 f"<span class=bad>no: {html.escape(where)}</span>" if where else "yes"])
-verification = (table(["group", "(μs, μr)", "container", "n", "simulated mean ± sd", "measured",
-                       "error ± u", "error %", "inside design box"], rows, left=3)
-                if rows else "<p class=bad>No admissible root group: nothing to verify.</p>")
-if outside:
-    verification += (f"<p class=note>† outside the design box (μs {box['x1'][0]:g}–{box['x1'][1]:g}, "
-                     f"μr {box['x2'][0]:g}–{box['x2'][1]:g}): the root lies where the fitted "
-                     "surfaces are extrapolated, so agreement there says little about them.</p>")
-verification += "<h3>The paper's verification</h3>" + table(
+                 Markup("<span class=bad>no: {}</span>").format(where) if where else "yes"])
+verification = table(["group", "(μs, μr)", "container", "n", "simulated mean ± sd", "measured",
+                      "error ± u", "error %", "inside design box"], rows, left=3)
+paper_verification = table(
     ["group", "(μs, μr)", "container", "angle", "error %"],
     [[r["group"], f"({r['static_friction']}, {r['rolling_friction']})", r["container"], r["angle_deg"],
       r["relative_error_percent"]] for r in paper_ver], left=3)
 
-fig_html = []
+figures = []
 for path in i.figures:
     name = os.path.splitext(os.path.basename(path))[0]
-    num = p.figure_numbers.get(name, "")
     with open(path, "rb") as f:
         data = base64.b64encode(f.read()).decode()
     with open(path + ".manifest.json") as f:
         sha = json.load(f)["sha256"]
-    cap = f"paper Figure {num}: " if num else ""
-    fig_html.append(f'<figure id="fig-{name}"><img alt="{name}" src="data:image/png;base64,{data}">'
-                    f"<figcaption>{cap}{html.escape(name.replace('_', ' '))} "
-                    f"(<code>figures/{name}.png</code>, sha256 {sha[:12]}…)</figcaption></figure>")
-figures = "\n".join(fig_html)
+    figures.append({"name": name, "number": p.figure_numbers.get(name, ""), "data": data,
+                    "sha256": sha, "title": name.replace("_", " ")})
 
 # Benchmarks of every finished job: benchmarks/<rule>[/<stage>]/<job>.tsv or benchmarks/<rule>.tsv
 per_rule = {}
@@ -217,19 +214,17 @@ try:
 except Exception:  # noqa: BLE001 - the version is informative only
     smk_version = "unknown"
 ledger = read_csv(i.ledger)
-prov_rows = [["engine", html.escape(eng["path"])], ["engine version", eng["version"]],
+prov_rows = [["engine", eng["path"]], ["engine version", eng["version"]],
              ["engine git commit", eng["git_commit"]], ["engine sha256", eng["sha256"]],
              ["engine measurement sha256", eng.get("measurement_sha256", "unknown")],
              ["engine simulation sha256", eng["simulation_sha256"]],
-             ["workflow git commit", html.escape(wf_commit)], ["snakemake", smk_version],
-             ["python", platform.python_version()], ["host", html.escape(platform.node())],
+             ["workflow git commit", wf_commit], ["snakemake", smk_version],
+             ["python", platform.python_version()], ["host", platform.node()],
              ["simulations", f"{len(ledger)} (ledger.csv)"],
              ["engine wall time", f"{sum(float(r['wall_time_s']) for r in ledger):.1f} s over all simulations"],
              ["generated", utc_now()]]
-provenance = (table(["", ""], prov_rows) + "<p class=note>Every artefact has a manifest beside it "
-              "(<code>X.manifest.json</code>); check the tree with <code>repose audit " + html.escape(os.path.dirname(p.benchmarks))
-              + "</code>.</p><h3>Configuration</h3><pre>"
-              + html.escape(yaml.safe_dump(json.loads(json.dumps(dict(p.config))), sort_keys=False)) + "</pre>")
+provenance = table(["", ""], prov_rows)
+config_yaml = yaml.safe_dump(json.loads(json.dumps(dict(p.config))), sort_keys=False)
 
 with open(i.discrepancy) as f:
     discrepancy = json.load(f)
@@ -249,19 +244,30 @@ if "proof" in i.keys():
 synthetic = synthetic_section(proof, i.get("proof"), i.get("proof_figure"), proof_sha)
 
 with open(i.calibration) as f:
-    calibration = calibration_section(json.load(f), runs, p.response, p.containers, paper4)
+    cal_doc = json.load(f)
+calibration = calibration_section(cal_doc, runs, p.response, p.containers, paper4, box)
 
-with open(i.template) as f:
-    tpl = string.Template(f.read())
+# The page's verdict list: each section's verdict in the colour of its worst finding, the same
+# rule the sections' own headlines follow.
+verdicts = [verdict_line("Calibration", "calibration", calibration_findings(cal_doc)),
+            verdict_line("Closing the loop", "loop",
+                         loop_findings(discrepancy, loop_summary, loop_root, roots))]
+if proof is not None:
+    verdicts.append(verdict_line("The loop on synthetic data", "synthetic",
+                                 synthetic_findings(proof)))
+
 with open(i.style) as f:
     style = f.read()
-page = tpl.substitute(variety=html.escape(p.variety), style=style, generated=utc_now(),
-                      engine_version=eng["version"], engine_commit=eng["git_commit"], response=p.response,
-                      replicates=replicates, table2=table2, table4=table4, equations=equations,
-                      anova=anova, roots=root_html, verification=verification,
-                      calibration=calibration, loop=loop,
-                      synthetic=synthetic, figures=figures,
-                      timings=timings, provenance=provenance)
+page = render_page(
+    i.template,
+    variety=p.variety, style=Markup(style), generated=utc_now(), engine_version=eng["version"],
+    engine_commit=eng["git_commit"], response=p.response, replicates=replicates, box=box_text,
+    verdicts=verdicts, table2=table2, table4=table4, equations=equations, anova=anova,
+    roots=root_table, targets=targets, verification=verification,
+    verification_outside=outside, paper_verification=paper_verification,
+    calibration=Markup(calibration), loop=Markup(loop), synthetic=Markup(synthetic),
+    figures=figures, timings=timings, provenance=provenance,
+    results_dir=os.path.dirname(p.benchmarks), config_yaml=config_yaml)
 with atomic_output(snakemake.output.html) as f:
     f.write(page)
 job.finish()
