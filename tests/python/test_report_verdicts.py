@@ -12,7 +12,7 @@ import pytest
 from markupsafe import Markup
 
 from figure_style import MIN_PT, REPORT_WIDTH_PX, legibility_problems, plt
-from html_tables import engine_text, outside_mark, p_text, worst
+from html_tables import engine_text, outside_mark, p_text, value_se, worst
 from report_calibration import calibration_findings, calibration_section
 from report_loop import loop_findings, loop_section
 from report_page import render_page, table, verdict_line
@@ -114,6 +114,14 @@ def test_the_error_split_of_a_length_is_in_mm_not_metres_with_two_decimals():
     assert "0.00 ± 0.00" not in split_table
     assert "0.40 ± 0.20" in split_table and "0.80 ± 0.30" in split_table
     assert "56.10 ± 0.40" in out  # the residual table too
+
+
+@pytest.mark.parametrize("v, se, text", [(48611.8762, 7365.4303, "48600 ± 7400"),
+                                         (0.2676, 0.0405, "0.268 ± 0.041"),
+                                         (6.5194, 0.9878, "6.52 ± 0.99"), (12.5, 1.5, "12.5 ± 1.5"),
+                                         (2.0, None, "2"), (None, 1.0, "–")])
+def test_a_fitted_value_carries_the_digits_its_error_supports(v, se, text):
+    assert value_se(v, se) == text
 
 
 # -- outside the design -------------------------------------------------------------------------

@@ -2,6 +2,7 @@
 quantities in their display unit, fitted equations, points outside the design) and one verdict
 colour rule, so that every section and figure says them the same way."""
 import html
+import math
 import re
 
 
@@ -47,6 +48,22 @@ def p_clause(p):
     """A p-value in a sentence: "p = 0.012", "p < 0.001"."""
     t = p_text(p)
     return "p " + (t if t.startswith("<") else "= " + t)
+
+
+def value_se(v, se, figures=2):
+    """A value with its standard error, both to the decimal of the error's ``figures``-th
+    significant figure: 48611.8762 ± 7365.4303 is "48600 ± 7400", 0.2676 ± 0.0405 is
+    "0.268 ± 0.041"."""
+    if v is None or v == "":
+        return "–"
+    v = float(v)
+    if se is None or se == "" or not math.isfinite(float(se)) or float(se) <= 0:
+        return f"{v:.4g}" + ("" if se is None or se == "" else " ± –")
+    se = float(se)
+    decimals = figures - 1 - math.floor(math.log10(se))
+    if decimals > 0:
+        return f"{v:.{decimals}f} ± {se:.{decimals}f}"
+    return f"{round(v, decimals):.0f} ± {round(se, decimals):.0f}"
 
 
 # The engine's verdict sentences, and the workflow's own notes in JSON artefacts, are plain ASCII

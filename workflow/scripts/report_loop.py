@@ -3,7 +3,7 @@ the decision, and every observable's error before and after (docs/discrepancy.md
 import html
 
 from html_tables import (display_unit, engine_text, fmt, outside_design, p_clause, p_text,
-                         qty, table, verdict_html)
+                         qty, table, value_se, verdict_html)
 
 
 def fmt_sig(v, digits=2):
@@ -183,11 +183,11 @@ def loop_section(discrepancy, before_after, summary, root_choice, roots):
             aug = c["augmented"]
             theta = next((q for q in aug["parameters"] if q["parameter"] == c["parameter"]),
                          None) if aug else None
-            rows.append([html.escape(c["parameter"]), fmt(c["delta"], 4),
+            rows.append([html.escape(c["parameter"]), f"{float(c['delta']):g}",
                          fmt(c["unabsorbed_norm"]), fmt(c["cosine_with_calibration"]),
                          "yes" if c["identifiable"] else "no", fmt(c["t"]), p_text(c["p"]),
                          fmt(aug["aic"]) if aug else "–",
-                         f"{fmt(theta['change'], 4)} ± {fmt(theta['change_se'], 4)}" if theta else "–"])
+                         value_se(theta["change"], theta["change_se"]) if theta else "–"])
         out.append("<h3>Candidate effects</h3>" + table(
             ["effect", "step θ", "‖P s‖_W", "cos with μs, μr", "identifiable", "T", "p",
              "AIC (base " + fmt(d["base_refit"]["aic"]) + ")", "fitted θ ± se"], rows)
