@@ -16,7 +16,23 @@ flanks = m["flanks"] + ([dict(m["averaged"], name=AVERAGED.get(m["averaged"]["na
 # and only as tall as its profile; the fit's numbers in the panel title, at the body text's size.
 cols = min(2, len(flanks))
 rows = -(-len(flanks) // cols)
-fig, axes = plt.subplots(rows, cols, figsize=(9, 1.9 * rows + 0.5), squeeze=False)
+
+
+def spans(f):
+    u = [1000 * q[0] for q in f["profile"]]
+    z = [1000 * q[1] for q in f["profile"]]
+    lo = min(0.0, min(z))
+    return max(u) - min(u), (max(z) + 0.25 * (max(z) - lo) + 2) - (lo - 2)
+
+
+# A row's height: its panels' width (9 in less the labels, over the columns) at the tallest
+# true-scale aspect among them, plus title and axis labels; no gap between rows to spare.
+heights = []
+for k in range(rows):
+    row = [spans(f) for f in flanks[k * cols:(k + 1) * cols]]
+    heights.append((9 - 1.2) / cols * max(h / w for w, h in row if w > 0) + 1.0)
+fig, axes = plt.subplots(rows, cols, figsize=(9, sum(heights) + 0.4), squeeze=False,
+                         gridspec_kw={"height_ratios": heights})
 for ax in axes.flat[len(flanks):]:
     ax.set_visible(False)
 for ax, f in zip(axes.flat, flanks):
@@ -38,7 +54,9 @@ for ax, f in zip(axes.flat, flanks):
     ax.set_aspect("equal", adjustable="box")
     lo, hi = min(z), max(z)
     ax.set_ylim(min(0.0, lo) - 2, hi + 0.25 * (hi - min(0.0, lo)) + 2)
-axes.flat[0].legend(fontsize=8, loc="upper right")
+# Below the panels, where it covers no profile.
+fig.legend(*axes.flat[0].get_legend_handles_labels(), loc="upper center", bbox_to_anchor=(0.5, 0.0),
+           ncol=2, frameon=False)
 fig.suptitle(f"{snakemake.params.run_id}: measured profiles and fitted flanks", fontsize=10)
 save(fig, snakemake.output.figure)
 job.finish()
