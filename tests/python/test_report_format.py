@@ -32,8 +32,8 @@ def test_lengths_in_mm_energies_in_mj_or_uj():
 
 def test_equation_written_out_with_signs_and_terms():
     text = equation_text("θ", [16.04, 38.18, -125.81, 0.5, -20.0, 0.0])
-    assert text == "θ = 16.04 + 38.18 x1 − 125.81 x2 + 0.50 x1·x2 − 20.00 x1² + 0.00 x2²"
-    assert equation_text("θ", [-1.0, 0.001, 0, 0, 0, 0]).startswith("θ = −1.00 + 0.001 x1")
+    assert text == "θ = 16.04 + 38.18·x1 − 125.81·x2 + 0.50·x1·x2 − 20.00·x1² + 0.00·x2²"
+    assert equation_text("θ", [-1.0, 0.001, 0, 0, 0, 0]).startswith("θ = −1.00 + 0.001·x1")
 
 
 def test_points_outside_the_design_box_are_named():

@@ -133,13 +133,13 @@ TERM_NAMES = ["", "x1", "x2", "x1·x2", "x1²", "x2²"]
 
 
 def equation_text(lhs, coefficients, digits=2):
-    """A fitted quadratic surface written out: "θ = 16.04 + 38.18 x1 − 125.81 x2 + …", terms
+    """A fitted quadratic surface written out: "θ = 16.04 + 38.18·x1 − 125.81·x2 + …", terms
     in the order 1, x1, x2, x1·x2, x1², x2²."""
     parts = []
     for k, (c, name) in enumerate(zip(coefficients, TERM_NAMES)):
         c = float(c)
         mag = f"{abs(c):.{digits}f}" if abs(c) >= 10 ** -digits or c == 0 else f"{abs(c):.3g}"
-        term = f"{mag} {name}".strip()
+        term = f"{mag}·{name}" if name else mag
         if k == 0:
             parts.append(("−" if c < 0 else "") + term)
         else:
