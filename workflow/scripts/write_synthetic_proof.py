@@ -25,6 +25,7 @@ import sys
 
 sys.path.insert(0, snakemake.scriptdir)
 from figure_style import MAX_WIDTH_IN, SMALL, plt, save  # noqa: E402
+from html_tables import engine_text  # noqa: E402
 from proof_statistics import binomial_tail, chi_square_upper_tail, clopper_pearson  # noqa: E402
 from provenance import Job, atomic_output, write_json  # noqa: E402
 from report_synthetic import synthetic_section  # noqa: E402
@@ -128,12 +129,12 @@ save(fig, snakemake.output.figure)
 
 # The page is the report's section (report_synthetic.py), so the two never tell it differently;
 # it adds the loop's own verdict of each case.
-verdicts = "".join(f"<li><b>{html.escape(c['case'])}</b>: {html.escape(c['verdict'])}</li>"
+verdicts = "".join(f"<li><b>{html.escape(c['case'])}</b>: {engine_text(c['verdict'])}</li>"
                    for c in cases)
 page = f"""<!doctype html><html><head><meta charset="utf-8"><title>repose: the loop on synthetic data</title>
 <style>body{{font-family:sans-serif;max-width:80em;margin:2em auto}}table{{border-collapse:collapse}}
 td,th{{border:1px solid #ccc;padding:.3em .6em;text-align:right}}.l{{text-align:left}}.bad{{color:#b00}}
-.ok{{color:#070}}.note{{color:#555}}img{{max-width:100%}}</style></head><body>
+.ok{{color:#070}}.caution{{color:#a35a00}}.note{{color:#555}}img{{max-width:100%}}</style></head><body>
 <h1>Closing the loop on synthetic data</h1>
 {synthetic_section(proof, figure_path=snakemake.output.figure)}
 <p>The loop's verdicts:</p><ul>{verdicts}</ul>
