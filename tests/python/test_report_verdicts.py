@@ -79,6 +79,7 @@ def test_engine_sentences_in_the_reports_notation():
     assert engine_text("chi^2 = 15.6 on 1 dof, p = < 0.001") == "χ² = 15.6 on 1 dof, p &lt; 0.001"
     assert engine_text("chi2 3.47e-33 (p = 0.00025 < alpha/K), AIC 45.6 -> 4, 0.27 +/- 0.04") == \
         "χ² 3.47e-33 (p = 0.00025 &lt; α/K), AIC 45.6 → 4, 0.27 ± 0.04"
+    assert engine_text("(p = 0.0905) >= alpha = 0.05") == "(p = 0.0905) ≥ α = 0.05"
     assert engine_text("fix one combination of mu_s, mu_r; rolling_friction held") == \
         "fix one combination of μs, μr; μr held"
 

@@ -71,6 +71,7 @@ def value_se(v, se, figures=2):
 # "p = < 0.001"; the report prints them in its own notation.
 _ENGINE_NOTATION = [(re.compile(r"\bchi\^?2\b"), "χ²"), (re.compile(r"\+/-"), "±"),
                     (re.compile(r"\balpha\b"), "α"), (re.compile(r" -> "), " → "),
+                    (re.compile(r" >= "), " ≥ "), (re.compile(r" <= "), " ≤ "),
                     (re.compile(r"\bp = <"), "p <"), (re.compile(r"\b(static_friction|mu_s)\b"), "μs"),
                     (re.compile(r"\b(rolling_friction|mu_r)\b"), "μr")]
 
