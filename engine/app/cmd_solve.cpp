@@ -79,8 +79,8 @@ std::string verdict(const BoundedCalibration& c, double alpha,
   }
   const auto p = c.p_bootstrap ? c.p_bootstrap : c.p_chi_square;
   const std::string test =
-      p ? fmt::format("chi^2 = {:.3g} on {} dof, p = {}", c.chi_square, c.dof,
-                      *p < 0.001 ? std::string("< 0.001") : fmt::format("{:.3f}", *p))
+      p ? fmt::format("chi^2 = {:.3g} on {} dof, p {}", c.chi_square, c.dof,
+                      *p < 0.001 ? std::string("< 0.001") : fmt::format("= {:.3f}", *p))
         : std::string();
   if (c.exact)
     return "an admissible point reproduces both targets exactly: two targets and two "

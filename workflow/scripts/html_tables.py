@@ -67,8 +67,8 @@ def value_se(v, se, figures=2):
 
 
 # The engine's verdict sentences, and the workflow's own notes in JSON artefacts, are plain ASCII
-# ("chi2", "+/-", "alpha/K", "->", "mu_s") and the engine's bounded-calibration test writes
-# "p = < 0.001"; the report prints them in its own notation.
+# ("chi2", "+/-", "alpha/K", "->", "mu_s"), and calibrations kept from engines before the
+# command-line change write "p = < 0.001"; the report prints them in its own notation.
 _ENGINE_NOTATION = [(re.compile(r"\bchi\^?2\b"), "χ²"), (re.compile(r"\+/-"), "±"),
                     (re.compile(r"\balpha\b"), "α"), (re.compile(r" -> "), " → "),
                     (re.compile(r" >= "), " ≥ "), (re.compile(r" <= "), " ≤ "),
