@@ -5,6 +5,11 @@ the rule, wildcards, parameters, every input with its SHA-256, the engine's iden
 start, end and wall time. ``repose audit`` re-hashes the tree against these (docs/workflow.md).
 Paths are recorded as Snakemake sees them: relative to the working directory (the repository
 root) unless absolute.
+
+The manifests form a hash chain (docs/workflow.md, "The hash chain"): each records its own
+``digest`` (``manifest_digest``) and, for each input that has a manifest, that manifest's
+SHA-256 (``manifest_sha256``) beside the input's; an HDF5 artefact's manifest adds
+``data_sha256`` (``h5_data_sha256``), a digest of its numbers without the run's clock.
 """
 import contextlib
 import datetime
@@ -18,7 +23,11 @@ import tempfile
 import time
 
 MANIFEST_SUFFIX = ".manifest.json"
-SCHEMA = "repose.manifest/1"
+# /2: the hash chain (``digest``, inputs' ``manifest_sha256``, ``data_sha256``). /1 manifests,
+# without them, are still read by the audit, which says that they predate the chain.
+SCHEMA = "repose.manifest/2"
+# /meta attributes that are the run's clock, not its numbers: left out of ``data_sha256``.
+H5_CLOCK = {("/meta", "start_utc"), ("/meta", "end_utc"), ("/meta", "wall_time_s")}
 
 
 def sha256_file(path, _cache={}):
@@ -125,6 +134,90 @@ def remove_stale_temporaries(paths, log=None):
                         (f"process {pid}, which is no longer running" if pid is not None
                          else "an earlier job that did not finish"))
     return removed
+
+
+def canonical_json(obj):
+    """The canonical serialisation the chain's digests are taken over: keys sorted by code
+    point, no whitespace, UTF-8 without escaping non-ASCII, floats as Python's repr (shortest
+    round trip; exponent form below 1e-4 and from 1e16). engine/src/audit/canonical.cpp writes
+    the same bytes for the parsed JSON."""
+    return json.dumps(obj, sort_keys=True, separators=(",", ":"), ensure_ascii=False).encode()
+
+
+def manifest_digest(m):
+    """A manifest's ``digest``: ``sha256`` over ``canonical_json`` of every key but ``digest``,
+    and ``fields``, the first 16 hex digits of the SHA-256 of each key's value, by which the
+    audit names the field that was edited."""
+    body = {k: v for k, v in m.items() if k != "digest"}
+    return {"sha256": hashlib.sha256(canonical_json(body)).hexdigest(),
+            "fields": {k: hashlib.sha256(canonical_json(v)).hexdigest()[:16] for k, v in body.items()}}
+
+
+def _h5_type(dtype):
+    """A value's type as the data digest names it: ``str`` for text, else numpy's little-endian
+    type string (the field list for a compound)."""
+    if dtype.kind in "OSU":
+        return "str"
+    le = dtype.newbyteorder("<") if dtype.names is None else dtype
+    return str(le.descr) if dtype.names else le.str
+
+
+def _h5_value_bytes(value):
+    """A dataset slab's or an attribute's values as bytes in C order: numbers little-endian,
+    text as each element's UTF-8 length (8 bytes, little-endian) and bytes, so that slabs
+    concatenate to the whole."""
+    import numpy as np
+    a = np.asarray(value)
+    if a.dtype.kind in "OSU":
+        out = bytearray()
+        for x in a.ravel():
+            u = (x if isinstance(x, bytes) else str(x).encode("utf-8", "surrogateescape"))
+            out += len(u).to_bytes(8, "little") + u
+        return bytes(out)
+    if a.dtype.names is None and a.dtype.byteorder == ">":
+        a = a.astype(a.dtype.newbyteorder("<"))
+    return np.ascontiguousarray(a).tobytes()
+
+
+def h5_data_sha256(path, slab_bytes=1 << 26):
+    """SHA-256 over an HDF5 file's numbers (``data_sha256``, scheme ``repose.h5-data/1``): the
+    root and every group and dataset in name order; each dataset's type, shape and values; each
+    object's attributes in name order, with their type, shape and values, but the run's clock
+    (``H5_CLOCK``). Each record is a line ``D|G|A NAME TYPE SHAPE`` then the values, which
+    type and shape delimit. Not HDF5's own bytes: object times, free space and layout differ
+    between two runs that made the same numbers, and so do the clock attributes. A dataset is
+    read in slabs along its first axis (at most ``slab_bytes`` each), hashed as one stream."""
+    import h5py
+    import numpy as np
+    h = hashlib.sha256()
+    with h5py.File(path, "r") as f:
+        names = []
+        f.visit(names.append)
+        for name in [""] + sorted(names):
+            obj = f[name] if name else f
+            oname = "/" + name
+            if isinstance(obj, h5py.Dataset):
+                shape = obj.shape
+                h.update(f"D {oname} {_h5_type(obj.dtype)} "
+                         f"{'null' if shape is None else list(shape)}\n".encode())
+                if shape == ():
+                    h.update(_h5_value_bytes(obj[()]))
+                elif shape:
+                    row = obj.dtype.itemsize
+                    for n in shape[1:]:
+                        row *= n
+                    step = max(1, slab_bytes // max(1, row))
+                    for i in range(0, shape[0], step):
+                        h.update(_h5_value_bytes(obj[i:i + step]))
+            else:
+                h.update(f"G {oname}\n".encode())
+            for key in sorted(obj.attrs):
+                if (oname, key) in H5_CLOCK:
+                    continue
+                a = np.asarray(obj.attrs[key])
+                h.update(f"A {oname}@{key} {_h5_type(a.dtype)} {list(a.shape)}\n".encode())
+                h.update(_h5_value_bytes(a))
+    return h.hexdigest()
 
 
 def write_json(path, obj):
@@ -252,7 +345,12 @@ class Job:
             if p in seen or p.endswith(MANIFEST_SUFFIX):
                 continue
             seen.add(p)
-            inputs.append({"path": p, "sha256": sha256_file(p)})
+            entry = {"path": p, "sha256": sha256_file(p)}
+            # The input's manifest pins what made it: a leaf rewritten together with its
+            # manifest still differs from what its consumers recorded.
+            if os.path.isfile(p + MANIFEST_SUFFIX):
+                entry["manifest_sha256"] = sha256_file(p + MANIFEST_SUFFIX)
+            inputs.append(entry)
         for a in artefacts:
             m = {
                 "schema": SCHEMA,
@@ -271,7 +369,10 @@ class Job:
                 "end_utc": end,
                 "wall_time_s": round(wall, 3),
             }
+            if a.endswith(".h5"):
+                m["data_sha256"] = h5_data_sha256(a)
             if extra:
                 m.update(extra)
+            m["digest"] = manifest_digest(m)
             write_json(a + MANIFEST_SUFFIX, m)
         self.log(f"done in {wall:.1f} s: {', '.join(artefacts)}")
