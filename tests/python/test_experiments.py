@@ -248,6 +248,12 @@ def test_show_prints_everything_recorded_and_checks_the_snapshot(tree):
     write(os.path.join(a["snapshot"], "roots.json"), "{}")
     assert "1 changed or absent: roots.json" in cli("show", a["id"], "--results",
                                                      tree["results"]).stdout
+    # The roots of the manifests' chain, recorded at the end, against the live tree.
+    assert a["chain_roots"] and "fit/acrylic_box.json.manifest.json" in a["chain_roots"]
+    assert "root manifests: all as recorded" in p.stdout
+    write_json(f"{tree['results']}/fit/acrylic_box.json.manifest.json", {"artefact": "x"})
+    assert "differ now or are absent in" in cli("show", a["id"], "--results",
+                                                tree["results"]).stdout
 
 
 def test_an_unknown_id_exits_2_naming_it(tree):

@@ -38,6 +38,13 @@ SNAPSHOT_DIR = "experiments"
 SNAPSHOT_GLOBS = ("*.csv", "*.json", "fit/**", "figures/**", "report/**", "loop/summary.json",
                   "loop/summary.json.manifest.json")
 
+# The roots of the manifests' hash chain (on_end, chain_roots). A registry made before them gets
+# the table from the first invocation that writes, so its schema stays repose.experiments/1;
+# where the table is not there, no roots are recorded.
+CHAIN_TABLE = """chain_roots (experiment TEXT NOT NULL REFERENCES experiments(id),
+  path TEXT NOT NULL, manifest_sha256 TEXT NOT NULL, PRIMARY KEY (experiment, path));
+"""
+
 TABLES = """
 CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE experiments (
@@ -52,7 +59,10 @@ CREATE TABLE runs (experiment TEXT NOT NULL REFERENCES experiments(id), run TEXT
   end_utc TEXT, cpu_time_s REAL, PRIMARY KEY (experiment, run));
 CREATE TABLE snapshot_files (experiment TEXT NOT NULL REFERENCES experiments(id),
   path TEXT NOT NULL, sha256 TEXT NOT NULL, PRIMARY KEY (experiment, path));
-"""
+""" + "CREATE TABLE " + CHAIN_TABLE
+# Folders of a results tree that hold no artefacts of a rule, as `repose audit` skips them.
+NOT_ARTEFACTS = ("logs", "benchmarks", ".snakemake", SNAPSHOT_DIR)
+MANIFEST_SUFFIX = ".manifest.json"
 
 
 class RegistryError(Exception):
@@ -195,6 +205,11 @@ def connect(path, write=False):
     except sqlite3.Error as e:
         raise RegistryError(f"{path}: cannot write the experiment registry ({e})") from None
     _check(con, path)
+    try:
+        with con:
+            con.execute("CREATE TABLE IF NOT EXISTS " + CHAIN_TABLE)
+    except sqlite3.Error as e:
+        raise RegistryError(f"{path}: cannot write the experiment registry ({e})") from None
     return con
 
 
@@ -347,6 +362,32 @@ def read_outcomes(results):
     return out
 
 
+def chain_roots(results):
+    """The manifests that pin the hash chain (docs/workflow.md, "The hash chain"): those of the
+    artefacts below results that no other artefact there records as an input (the report, the
+    loop's summary, the engine's snapshots.xdmf of each run, ...), as {path relative to results:
+    SHA-256 of the manifest's bytes}. Each records the manifests of its inputs, and they of
+    theirs, so these digests pin every manifest the roots were made from. Input paths are
+    relative to the current directory, where the workflow runs. An unreadable manifest is left
+    out (``repose audit`` names it)."""
+    made, read = {}, set()
+    for top, dirs, names in os.walk(results):
+        dirs[:] = sorted(d for d in dirs if d not in NOT_ARTEFACTS)
+        for n in sorted(names):
+            if not n.endswith(MANIFEST_SUFFIX):
+                continue
+            m = _load(os.path.join(top, n))
+            if not isinstance(m, dict) or "unreadable" in m:
+                continue
+            made[os.path.realpath(os.path.join(top, n[:-len(MANIFEST_SUFFIX)]))] = \
+                os.path.join(top, n)
+            for i in m.get("inputs") or []:
+                if isinstance(i, dict) and isinstance(i.get("path"), str):
+                    read.add(os.path.realpath(i["path"]))
+    return {os.path.relpath(p, results): sha256_file(p)
+            for a, p in sorted(made.items()) if a not in read}
+
+
 def take_snapshot(results, eid):
     """Copy the small artefacts to experiments/<eid>/ (written under a temporary name, then
     renamed); returns (its path, {relative path: sha256})."""
@@ -387,6 +428,7 @@ def on_end(results, eid, status, start=None, end=None, snapshot=True, message=No
         made, reused = simulations(results, start, end)
         cpus = [c for _, c in made.values() if c is not None]
         outcomes = read_outcomes(results)
+        roots = chain_roots(results)
         snap, hashes = (None, {})
         if snapshot and status == "success":
             snap, hashes = take_snapshot(results, eid)
@@ -400,6 +442,8 @@ def on_end(results, eid, status, start=None, end=None, snapshot=True, message=No
                  for r, (e, c) in made.items()]
         rows += [("INSERT INTO snapshot_files VALUES (?, ?, ?)", (eid, p, h))
                  for p, h in hashes.items()]
+        rows += [("INSERT INTO chain_roots VALUES (?, ?, ?)", (eid, p, h))
+                 for p, h in roots.items()]
         try:
             _write(con, path, rows)
         except RegistryError:
@@ -427,6 +471,11 @@ def _experiment(con, row):
         (e["id"],))]
     e["snapshot_files"] = dict(con.execute("SELECT path, sha256 FROM snapshot_files WHERE "
                                            "experiment = ? ORDER BY path", (e["id"],)).fetchall())
+    has_chain = con.execute("SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = "
+                            "'chain_roots'").fetchone()
+    e["chain_roots"] = dict(con.execute(
+        "SELECT path, manifest_sha256 FROM chain_roots WHERE experiment = ? ORDER BY path",
+        (e["id"],)).fetchall()) if has_chain else {}
     return e
 
 
@@ -600,6 +649,19 @@ def show_lines(e):
                       else "all as recorded"))
     else:
         out.append("snapshot    none")
+    roots = e.get("chain_roots") or {}
+    if roots:
+        # Against the live tree, where a later experiment may have remade them.
+        now = {p: (sha256_file(os.path.join(e["results"], p))
+                   if os.path.isfile(os.path.join(e["results"], p)) else None) for p in roots}
+        bad = [p for p, h in roots.items() if now[p] != h]
+        report = next((p for p in roots if p.startswith("report" + os.sep)), None)
+        out.append(f"chain       {len(roots)} root manifests"
+                   + (f" ({report} {roots[report][:12]})" if report else "") + ": "
+                   + (f"{len(bad)} differ now or are absent in {e['results']}: "
+                      f"{', '.join(bad[:5])}" if bad else f"all as recorded in {e['results']}"))
+    else:
+        out.append("chain       no roots recorded (an experiment before the hash chain)")
     return out
 
 
