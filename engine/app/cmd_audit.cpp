@@ -19,14 +19,20 @@ constexpr const char* kHelp =
     "  CHANGED    an artefact's bytes differ from its manifest\n"
     "  STALE      an input changed since the artefact was made from it\n"
     "  UNTRACKED  a file no manifest describes\n"
-    "  INVALID    a manifest that cannot be read\n"
+    "  INVALID    a manifest that cannot be read or lacks a field (named); the rest goes on\n"
+    "  TAMPERED   a manifest whose content differs from its own digest, naming the field\n"
+    "  DOWNSTREAM every artefact made, directly or not, from one of the above (the blast radius)\n"
     "  TEMPORARY  a writer's temporary file: of a running job, or left by a killed one (the job\n"
     "             that remakes its artefact removes it); reported, not a failure\n"
+    "  UNCHAINED  manifests older than the hash chain (schema repose.manifest/1), whose own\n"
+    "             records cannot be checked; a note, not a failure\n"
+    "A manifest's record of an input's manifest (the hash chain) makes an input rewritten\n"
+    "together with its manifest STALE at what was made from it.\n"
     "logs/, benchmarks/ and .snakemake/ are not artefacts and are skipped, as are the experiment\n"
     "registry (experiments.sqlite) and its snapshots of earlier experiments (experiments/):\n"
     "audit a snapshot on its own with repose audit DIR/experiments/ID.\n"
-    "Exit 0 when everything matches (temporaries aside), 1 when anything does not, 2 on bad\n"
-    "arguments.\n";
+    "Exit 0 when everything matches (temporaries and the note aside), 1 when anything does not,\n"
+    "2 on bad arguments.\n";
 
 int audit(const std::vector<std::string>& args) {
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
