@@ -168,7 +168,9 @@ def main():
                     f"It names as MISSING what was left out: the run directories' files that "
                     f"the kept manifests record as inputs, the engine binary, and the checkout's "
                     f"own files (data/paper, the report template) that the figures and report "
-                    f"were made from.\n")
+                    f"were made from, each with the kept artefacts made from it (DOWNSTREAM). "
+                    f"Anything else (CHANGED, STALE, TAMPERED, INVALID) is a kept file that "
+                    f"differs from what its manifests record.\n")
             if packed:
                 f.write(f"\n- benchmarks.tar.gz: {source_rel}/benchmarks (Snakemake's per-job "
                         f"timing files, {packed[0]} files) packed into one archive; sha256 "

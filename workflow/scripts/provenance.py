@@ -180,7 +180,7 @@ def _h5_value_bytes(value):
 
 
 def h5_data_sha256(path, slab_bytes=1 << 26):
-    """SHA-256 over an HDF5 file's numbers (``data_sha256``, scheme ``repose.h5-data/1``): the
+    """SHA-256 over an HDF5 file's numbers (``data_sha256``; docs/workflow.md, "The hash chain"): the
     root and every group and dataset in name order; each dataset's type, shape and values; each
     object's attributes in name order, with their type, shape and values, but the run's clock
     (``H5_CLOCK``). Each record is a line ``D|G|A NAME TYPE SHAPE`` then the values, which
