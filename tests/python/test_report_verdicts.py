@@ -241,7 +241,7 @@ def page_context(**over):
     ctx = dict(variety="v", style=Markup(""), generated="now", engine_version="0", engine_commit="c",
                response="angle", replicates=1, box={"x1": ["0.1", "0.5"], "x2": ["0.01", "0.09"]},
                verdicts=[verdict_line("Calibration", "calibration", [("bad", "rejected")])],
-               table2=t, table4=t, equations=[], anova=[], roots=t, targets="", verification=t,
+               table2=t, fill_check="500 kernels fill to 56.5 mm", table4=t, equations=[], anova=[], roots=t, targets="", verification=t,
                verification_outside=0, paper_verification=t, calibration=Markup("<p>cal</p>"),
                loop=Markup("<p>loop</p>"), synthetic=Markup(""), figures=[], timings=t,
                provenance=t, results_dir="results/v", config_yaml="a: 1\n")

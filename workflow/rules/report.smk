@@ -180,6 +180,7 @@ rule report:
         loop_table=f"{R}/loop/before_after.csv",
         loop_summary=f"{R}/loop/summary.json",
         ledger=f"{R}/ledger.csv",
+        fill=f"{R}/checks/fill_height.json",
         measured=MEASURED,
         paper_table2=f"{PAPER}/table2_measured_angles.csv",
         paper_table4=f"{PAPER}/table4_simulated_angles.csv",

@@ -192,7 +192,7 @@ for b in sorted(glob.glob(os.path.join(p.benchmarks, "**", "*.tsv"), recursive=T
     with open(b) as f:
         rec = next(csv.DictReader(f, delimiter="\t"))
     per_rule.setdefault(rule, []).append(float(rec["s"]))
-ORDER = ["check_variety", "design", "prepare", "simulate", "measure", "collect_runs", "fit", "solve",
+ORDER = ["check_variety", "fill_height", "design", "prepare", "simulate", "measure", "collect_runs", "fit", "solve",
          "verify_design", "collect_verification", "loop", "ledger", "figures"]
 rules_sorted = sorted(per_rule, key=lambda r: (ORDER.index(r) if r in ORDER else len(ORDER), r))
 rows = [[r, len(per_rule[r]), fmt(sum(per_rule[r]), 1), fmt(statistics.fmean(per_rule[r]), 1),
@@ -243,6 +243,20 @@ if "proof" in i.keys():
             proof_sha = json.load(f).get("sha256")
 synthetic = synthetic_section(proof, i.get("proof"), i.get("proof_figure"), proof_sha)
 
+with open(i.fill) as f:
+    fill = json.load(f)
+fill_check = (f"{fill['count']} kernels poured into the {fill['container']} at the variety's "
+              f"volume scales fill to {fill['fill_height_m'] * 1e3:.1f} mm")
+if "target_height_m" in fill:
+    fill_check += (f" against the target {fill['target_height_m'] * 1e3:.1f} mm: "
+                   + ("within" if fill["within_tolerance"] else "outside")
+                   + f" {fill['tolerance']:.0%}"
+                   + ("." if fill["within_tolerance"] else
+                      "; redo the fill-height calibration (volume_scale_for_target in "
+                      "checks/fill_height.json)."))
+else:
+    fill_check += "; variety.json gives no fill_calibration target, so nothing is checked."
+
 with open(i.calibration) as f:
     cal_doc = json.load(f)
 calibration = calibration_section(cal_doc, runs, p.response, p.containers, paper4, box)
@@ -262,7 +276,7 @@ page = render_page(
     i.template,
     variety=p.variety, style=Markup(style), generated=utc_now(), engine_version=eng["version"],
     engine_commit=eng["git_commit"], response=p.response, replicates=replicates, box=box_text,
-    verdicts=verdicts, table2=table2, table4=table4, equations=equations, anova=anova,
+    verdicts=verdicts, table2=table2, fill_check=fill_check, table4=table4, equations=equations, anova=anova,
     roots=root_table, targets=targets, verification=verification,
     verification_outside=outside, paper_verification=paper_verification,
     calibration=Markup(calibration), loop=Markup(loop), synthetic=Markup(synthetic),
