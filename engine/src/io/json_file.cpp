@@ -1,6 +1,7 @@
 #include "io/json_file.hpp"
 
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <system_error>
 #include <vector>
@@ -14,11 +15,14 @@ namespace {
 using nlohmann::json;
 
 // A SAX pass that builds nothing and keeps the path of the value being read, so that a
-// parse error can say which field it stands in. Run only after a plain parse has failed.
+// parse error can say which field it stands in, and that stops at a key given twice in one
+// object: a plain parse keeps the last of them silently, so a hand-edited file could hold two
+// values of one field and use the one its author did not look at.
 class PathTracker : public nlohmann::json_sax<json> {
  public:
-  std::string where;  // set by parse_error
+  std::string where;  // set by parse_error and by a repeated key
   std::string message;
+  std::string repeated;  // the key given twice, if any
 
   bool null() override { return value(); }
   bool boolean(bool) override { return value(); }
@@ -29,12 +33,15 @@ class PathTracker : public nlohmann::json_sax<json> {
   bool binary(binary_t&) override { return value(); }
   bool start_object(std::size_t) override {
     value();
-    stack_.push_back({true, "", 0});
+    stack_.push_back({true, "", 0, {}});
     return true;
   }
   bool key(string_t& k) override {
     stack_.back().key = k;
-    return true;
+    if (stack_.back().keys.insert(k).second) return true;
+    where = path(stack_.size());
+    repeated = k;
+    return false;
   }
   bool end_object() override {
     stack_.pop_back();
@@ -42,7 +49,7 @@ class PathTracker : public nlohmann::json_sax<json> {
   }
   bool start_array(std::size_t) override {
     value();
-    stack_.push_back({false, "", 0});
+    stack_.push_back({false, "", 0, {}});
     return true;
   }
   bool end_array() override {
@@ -52,15 +59,7 @@ class PathTracker : public nlohmann::json_sax<json> {
   bool parse_error(std::size_t, const std::string&,
                    const nlohmann::detail::exception& ex) override {
     // The value that failed has not been counted yet: the innermost array's next index is it.
-    for (size_t k = 0; k < stack_.size(); ++k) {
-      const Frame& f = stack_[k];
-      if (f.object) {
-        where += (where.empty() ? "" : ".") + f.key;
-      } else {
-        const size_t index = k + 1 == stack_.size() ? f.next : f.next - 1;
-        where += "[" + std::to_string(index) + "]";
-      }
-    }
+    where = path(stack_.size(), true);
     message = ex.what();
     return false;
   }
@@ -70,7 +69,23 @@ class PathTracker : public nlohmann::json_sax<json> {
     bool object;
     std::string key;
     size_t next;
+    std::set<std::string> keys;  // of an object, those read so far
   };
+  // The field of the value being read, through the first `depth` frames. An array's last
+  // index is its next one while that value is still being read (`pending`).
+  std::string path(size_t depth, bool pending = false) const {
+    std::string out;
+    for (size_t k = 0; k < depth; ++k) {
+      const Frame& f = stack_[k];
+      if (f.object) {
+        out += (out.empty() ? "" : ".") + f.key;
+      } else {
+        const size_t index = pending && k + 1 == stack_.size() ? f.next : f.next - 1;
+        out += "[" + std::to_string(index) + "]";
+      }
+    }
+    return out;
+  }
   bool value() {
     if (!stack_.empty() && !stack_.back().object) ++stack_.back().next;
     return true;
@@ -82,7 +97,14 @@ class PathTracker : public nlohmann::json_sax<json> {
 
 json parse_json_text(const std::string& text, const std::string& file) {
   try {
-    return json::parse(text);
+    json j = json::parse(text);
+    PathTracker tracker;
+    json::sax_parse(text, &tracker);
+    if (!tracker.repeated.empty())
+      throw InputError(file, tracker.where,
+                       "key '" + tracker.repeated +
+                           "' is given twice in one object: give each key once");
+    return j;
   } catch (const json::exception& e) {
     if (e.id == 406) {  // out_of_range: a number beyond a double, e.g. 1e999
       PathTracker tracker;
