@@ -58,7 +58,11 @@ std::vector<Measurement> read_measured_csv(const std::filesystem::path& path) {
   if (!std::getline(in, line)) throw InputError(file, "", "empty file: expected a header line");
   const auto header = split(line);
   std::map<std::string, size_t> col;
-  for (size_t i = 0; i < header.size(); ++i) col[header[i]] = i;
+  for (size_t i = 0; i < header.size(); ++i)
+    // A column named twice would leave the value read to the order of the columns.
+    if (!col.emplace(header[i], i).second)
+      throw InputError(file, header[i],
+                       fmt::format("line 1: column '{}' is named twice in the header", header[i]));
   for (const char* need : {"container", "observable", "replicate", "value", "unit"})
     if (!col.count(need)) throw InputError(file, need, "column missing from the header");
   std::vector<Measurement> out;
