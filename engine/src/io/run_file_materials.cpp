@@ -12,38 +12,46 @@ int material_index(const JsonCursor& c, const std::string& key, const Simulation
   return m;
 }
 
+Material parse_material(const JsonCursor& m, const std::string& name) {
+  m.allow_only({"poisson_ratio", "shear_modulus", "density", "source"});
+  Material mat{name, m.number("poisson_ratio"), m.positive("shear_modulus"),
+               m.positive("density")};
+  if (mat.poisson_ratio < 0 || mat.poisson_ratio >= 0.5)
+    m.fail("poisson_ratio", "must be in [0, 0.5), got " + std::to_string(mat.poisson_ratio));
+  return mat;
+}
+
+Interaction parse_interaction_values(const JsonCursor& in) {
+  in.allow_only({"pair", "restitution", "static_friction", "rolling_friction",
+                 "cohesion_energy_density", "source"});
+  Interaction it{in.number("restitution"), in.number("static_friction"),
+                 in.number("rolling_friction", 0.0)};
+  if (!(it.restitution > 0 && it.restitution <= 1))
+    in.fail("restitution", "must be in (0, 1], got " + std::to_string(it.restitution));
+  if (it.static_friction < 0) in.fail("static_friction", "must be >= 0");
+  if (it.rolling_friction < 0) in.fail("rolling_friction", "must be >= 0");
+  it.cohesion_energy_density = in.non_negative("cohesion_energy_density", 0.0);
+  return it;
+}
+
 void parse_materials(const JsonCursor& doc, SimulationSpec& spec) {
   const JsonCursor mats = doc.at("materials");
   mats.require_object();
   if (mats.json().empty()) mats.fail("", "at least one material is needed");
-  for (const auto& [name, value] : mats.json().items()) {
-    JsonCursor m = mats.at(name);
-    m.allow_only({"poisson_ratio", "shear_modulus", "density", "source"});
-    Material mat{name, m.number("poisson_ratio"), m.positive("shear_modulus"),
-                 m.positive("density")};
-    if (mat.poisson_ratio < 0 || mat.poisson_ratio >= 0.5)
-      m.fail("poisson_ratio", "must be in [0, 0.5), got " + std::to_string(mat.poisson_ratio));
-    spec.materials.add(mat);
-  }
+  for (const auto& [name, value] : mats.json().items())
+    spec.materials.add(parse_material(mats.at(name), name));
   doc.require_array("interactions");
   const JsonCursor list = doc.at("interactions");
   for (size_t k = 0; k < list.size(); ++k) {
     JsonCursor in = list.at(k);
-    in.allow_only({"pair", "restitution", "static_friction", "rolling_friction",
-                   "cohesion_energy_density", "source"});
+    in.require_object();
     const auto& pair = in.at("pair").json();
     if (!pair.is_array() || pair.size() != 2 || !pair[0].is_string() || !pair[1].is_string())
       in.fail("pair", "must be two material names");
     const int a = spec.materials.index_of(pair[0].get<std::string>());
     const int b = spec.materials.index_of(pair[1].get<std::string>());
     if (a < 0 || b < 0) in.fail("pair", "names an unknown material");
-    Interaction it{in.number("restitution"), in.number("static_friction"),
-                   in.number("rolling_friction", 0.0)};
-    if (!(it.restitution > 0 && it.restitution <= 1))
-      in.fail("restitution", "must be in (0, 1], got " + std::to_string(it.restitution));
-    if (it.static_friction < 0) in.fail("static_friction", "must be >= 0");
-    if (it.rolling_friction < 0) in.fail("rolling_friction", "must be >= 0");
-    it.cohesion_energy_density = in.non_negative("cohesion_energy_density", 0.0);
+    const Interaction it = parse_interaction_values(in);
     if (spec.materials.has_interaction(a, b)) in.fail("pair", "is defined twice");
     spec.materials.set_interaction(a, b, it);
   }

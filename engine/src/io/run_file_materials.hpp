@@ -6,6 +6,11 @@
 namespace repose::io {
 
 void parse_materials(const JsonCursor& doc, SimulationSpec& spec);
+// One entry of "materials" (named `name`) and the values of one entry of "interactions" (its
+// pair aside): shared with repose prepare, which checks data/materials.json with them so that
+// a bad value is named in that file rather than in the run it assembles.
+Material parse_material(const JsonCursor& m, const std::string& name);
+Interaction parse_interaction_values(const JsonCursor& in);
 void parse_templates(const JsonCursor& doc, SimulationSpec& spec);
 void parse_walls(const JsonCursor& doc, SimulationSpec& spec);
 Region parse_region(const JsonCursor& r);

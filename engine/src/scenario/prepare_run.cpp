@@ -7,6 +7,7 @@
 
 #include "io/json_cursor.hpp"
 #include "io/json_file.hpp"
+#include "io/run_file_materials.hpp"
 #include "repose/error.hpp"
 #include "repose/input_limits.hpp"
 #include "repose/run_file.hpp"
@@ -29,6 +30,8 @@ json read_json(const std::filesystem::path& path, const std::string& what) {
 
 // Materials used by the run (the kernels' and the walls') and their interactions with corn:
 // Table 1 for the walls, e for corn–corn from the file, mu_s and mu_r from the command line.
+// Every entry of the materials file is checked here, as a run file's would be, so that a bad
+// value is named in the materials file and not in the run assembled from it.
 void add_materials(json& run, const PrepareInputs& in, const variety::Variety& v,
                    const Container& c) {
   const json file = read_json(in.materials_file, "materials file");
@@ -36,6 +39,7 @@ void add_materials(json& run, const PrepareInputs& in, const variety::Variety& v
   JsonCursor doc(file, mf);
   const JsonCursor mats = doc.at("materials");
   mats.require_object();
+  for (const auto& [name, value] : mats.json().items()) io::parse_material(mats.at(name), name);
   if (!mats.has(v.material))
     throw InputError((v.dir / "variety.json").string(), "material",
                      "material '" + v.material + "' is not in " + mf);
@@ -50,25 +54,47 @@ void add_materials(json& run, const PrepareInputs& in, const variety::Variety& v
 
   doc.require_array("interactions");
   const JsonCursor list = doc.at("interactions");
+  std::vector<std::set<std::string>> pairs;  // of each entry
+  for (size_t k = 0; k < list.size(); ++k) {
+    const JsonCursor entry = list.at(k);
+    entry.require_object();
+    const json& it = entry.json();
+    if (!it.contains("pair") || !it["pair"].is_array() || it["pair"].size() != 2 ||
+        !it["pair"][0].is_string() || !it["pair"][1].is_string())
+      entry.fail("pair", "must be two material names");
+    const std::set<std::string> pair{it["pair"][0].get<std::string>(),
+                                     it["pair"][1].get<std::string>()};
+    for (const auto& name : pair)
+      if (!mats.has(name)) entry.fail("pair", "names '" + name + "', not in 'materials'");
+    for (size_t e = 0; e < pairs.size(); ++e)
+      if (pairs[e] == pair)
+        entry.fail("pair", "is defined twice (also interactions[" + std::to_string(e) + "])");
+    pairs.push_back(pair);
+    // The kernels' own pair takes its friction from the command line: check it with that.
+    json values = it;
+    if (pair == std::set<std::string>{v.material}) {
+      values["static_friction"] = in.static_friction;
+      values["rolling_friction"] = in.rolling_friction;
+    }
+    io::parse_interaction_values(JsonCursor(values, mf, entry.path()));
+  }
   json interactions = json::array();
   for (const auto& other : used) {
     bool found = false;
     for (size_t k = 0; k < list.size() && !found; ++k) {
-      const json& it = list.at(k).json();
-      if (!it.is_object() || !it.contains("pair") || !it["pair"].is_array() ||
-          it["pair"].size() != 2)
-        list.at(k).fail("pair", "must be two material names");
-      const std::set<std::string> pair{it["pair"][0].get<std::string>(),
-                                       it["pair"][1].get<std::string>()};
-      if (pair != std::set<std::string>{v.material, other}) continue;
+      if (pairs[k] != std::set<std::string>{v.material, other}) continue;
       found = true;
+      const json& it = list.at(k).json();
       json entry = it;
       if (other == v.material) {
         // The calibration factors: never taken from the file, always from the caller.
         entry["static_friction"] = in.static_friction;
         entry["rolling_friction"] = in.rolling_friction;
-        entry["source"] = std::string(it.value("source", "")) +
-                          "; static and rolling friction from repose prepare";
+        // Free text; a number or an object there is kept as written.
+        const std::string source = !it.contains("source")   ? ""
+                                   : it["source"].is_string() ? it["source"].get<std::string>()
+                                                              : it["source"].dump();
+        entry["source"] = source + "; static and rolling friction from repose prepare";
       }
       interactions.push_back(entry);
     }
@@ -129,7 +155,14 @@ void add_engine_defaults(json& run, const std::filesystem::path& path) {
   t.allow_only({"step_fraction", "stiffness_scale", "source"});
   run["time"] = {{"step_fraction", t.positive("step_fraction")},
                  {"stiffness_scale", t.positive("stiffness_scale")}};
-  run["rolling_model"] = doc.string("rolling_model");
+  // The run file's own limits, checked here so that the message names this file.
+  if (run["time"]["step_fraction"].get<double>() > kMaxRayleighFraction)
+    t.fail("step_fraction", "must be at most " + std::to_string(kMaxRayleighFraction) +
+                                " of the Rayleigh time (stability)");
+  const std::string rolling = doc.string("rolling_model");
+  if (rolling != "constant_torque" && rolling != "cdt" && rolling != "epsd")
+    doc.fail("rolling_model", "unknown model '" + rolling + "' (constant_torque, cdt, epsd)");
+  run["rolling_model"] = rolling;
   run["threads"] = doc.integer("threads", 1, 1, kMaxThreads);
   const JsonCursor o = doc.at("output");
   o.allow_only({"timeseries_interval", "snapshot_interval", "progress_interval", "source"});
