@@ -13,9 +13,16 @@ namespace {
 
 class Fields {
  public:
-  Fields(const nlohmann::json& j, std::string source) : j_(j), source_(std::move(source)) {
-    if (!j_.is_object()) throw InputError(source_, "", "the measurement config must be an object");
+  // `where`: the field this object is (empty for the config itself), named in every error.
+  Fields(const nlohmann::json& j, std::string source, std::string where = "")
+      : j_(j), source_(std::move(source)), where_(std::move(where)) {
+    if (!j_.is_object())
+      throw InputError(source_, where_,
+                       where_.empty() ? "the measurement config must be an object"
+                                      : "must be an object");
   }
+
+  std::string name(const std::string& k) const { return where_.empty() ? k : where_ + "." + k; }
 
   bool has(const std::string& k) {
     seen_.insert(k);
@@ -25,14 +32,14 @@ class Fields {
   double number(const std::string& k, double fallback, bool positive = false) {
     if (!has(k)) return fallback;
     const auto& v = j_.at(k);
-    if (!v.is_number()) throw InputError(source_, k, "must be a number");
+    if (!v.is_number()) throw InputError(source_, name(k), "must be a number");
     const double x = v.get<double>();
-    if (positive && !(x > 0)) throw InputError(source_, k, "must be > 0");
+    if (positive && !(x > 0)) throw InputError(source_, name(k), "must be > 0");
     return x;
   }
 
   double required_number(const std::string& k) {
-    if (!has(k)) throw InputError(source_, k, "required for this method");
+    if (!has(k)) throw InputError(source_, name(k), "required for this method");
     return number(k, 0);
   }
 
@@ -40,19 +47,19 @@ class Fields {
     seen_.insert(k);
     const auto& v = j_.at(k);
     if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
-      throw InputError(source_, k, "must be an array of two numbers");
+      throw InputError(source_, name(k), "must be an array of two numbers");
     return {v[0].get<double>(), v[1].get<double>()};
   }
 
   std::string string(const std::string& k) {
-    if (!has(k)) throw InputError(source_, k, "required");
-    if (!j_.at(k).is_string()) throw InputError(source_, k, "must be a string");
+    if (!has(k)) throw InputError(source_, name(k), "required");
+    if (!j_.at(k).is_string()) throw InputError(source_, name(k), "must be a string");
     return j_.at(k).get<std::string>();
   }
 
   void reject_unknown() const {
     for (auto it = j_.begin(); it != j_.end(); ++it)
-      if (!seen_.count(it.key())) throw InputError(source_, it.key(), "unknown field");
+      if (!seen_.count(it.key())) throw InputError(source_, name(it.key()), "unknown field");
   }
 
   const nlohmann::json& at(const std::string& k) const { return j_.at(k); }
@@ -60,12 +67,12 @@ class Fields {
 
  private:
   const nlohmann::json& j_;
-  std::string source_;
+  std::string source_, where_;
   std::set<std::string> seen_;
 };
 
 FillRegion parse_fill_region(const nlohmann::json& j, const std::string& source) {
-  Fields f(j, source);
+  Fields f(j, source, "fill_region");
   FillRegion r;
   if (f.has("radius")) {
     r.disc = true;
