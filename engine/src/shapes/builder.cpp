@@ -1,6 +1,7 @@
 #include "repose/shapes/builder.hpp"
 
 #include <cstdint>
+#include <set>
 
 #include <fmt/core.h>
 
@@ -67,34 +68,69 @@ int count_field(const nlohmann::json& j, const std::string& file, const std::str
                                               j.dump()));
   return static_cast<int>(j.get<long>());
 }
+
+// Keys not in `allowed` are errors, as in run files: a misspelt "spheres" would otherwise
+// build the default count without a word.
+void allow_only(const nlohmann::json& j, std::initializer_list<const char*> allowed,
+                const std::string& file, const std::string& at) {
+  for (const auto& [key, value] : j.items()) {
+    bool known = false;
+    for (const char* a : allowed) known = known || key == a;
+    if (known) continue;
+    std::string list;
+    for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+    throw InputError(file, at.empty() ? key : at + "." + key,
+                     fmt::format("unknown key (allowed: {})", list));
+  }
+}
+
+std::string string_field(const nlohmann::json& j, const std::string& key,
+                         const std::string& fallback, const std::string& file,
+                         const std::string& field) {
+  if (!j.contains(key)) return fallback;
+  if (!j[key].is_string() || j[key].get<std::string>().empty())
+    throw InputError(file, field, "must be a non-empty string");
+  return j[key].get<std::string>();
+}
 }  // namespace
 
 nlohmann::json build_shapes_file(const nlohmann::json& spec, const std::string& file) {
   if (!spec.is_object() || !spec.contains("templates") || !spec["templates"].is_array())
     throw InputError(file, "templates", "missing or not an array");
+  allow_only(spec, {"templates", "fill", "material", "source", "notes", "literature"}, file, "");
   FillOptions defaults;
   if (spec.contains("fill")) {
     const auto& f = spec["fill"];
+    if (!f.is_object()) throw InputError(file, "fill", "must be an object");
+    allow_only(f, {"spheres", "resolution", "source"}, file, "fill");
     if (f.contains("spheres"))
       defaults.spheres = count_field(f["spheres"], file, "fill.spheres", 1, kMaxSpheres);
     if (f.contains("resolution"))
       defaults.resolution =
           count_field(f["resolution"], file, "fill.resolution", kMinResolution, kMaxResolution);
   }
-  const std::string material = spec.value("material", "corn");
+  const std::string material = string_field(spec, "material", "corn", file, "material");
   nlohmann::json out{{"templates", nlohmann::json::array()}};
   if (spec.contains("source")) out["source"] = spec["source"];
   const auto& list = spec["templates"];
+  std::set<std::string> names;
   for (size_t n = 0; n < list.size(); ++n) {
     const auto& e = list[n];
     const std::string at = fmt::format("templates[{}]", n);
+    if (!e.is_object()) throw InputError(file, at, "must be an object");
+    allow_only(e, {"name", "class", "size_m", "spheres", "target_volume_m3", "source", "notes"},
+               file, at);
     BuildRequest rq;
     rq.fill = defaults;
     rq.material = material;
     if (!e.contains("name") || !e["name"].is_string())
       throw InputError(file, at + ".name", "missing or not a string");
     rq.name = e["name"];
-    const std::string cls = e.value("class", "");
+    if (!names.insert(rq.name).second)
+      throw InputError(file, at + ".name", fmt::format("template '{}' appears twice", rq.name));
+    if (!e.contains("class") || !e["class"].is_string())
+      throw InputError(file, at + ".class", "missing or not a string");
+    const std::string cls = e["class"];
     rq.shape_class = parse_shape_class(cls);
     if (!rq.shape_class)
       throw InputError(file, at + ".class", fmt::format("unknown shape class '{}'", cls));
