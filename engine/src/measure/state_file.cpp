@@ -33,17 +33,30 @@ class Reader {
   explicit Reader(const std::filesystem::path& path) : path_(path.string()), file_(open(path_)) {}
 
   bool has(const std::string& name) const {
-    // Link-by-link, because H5Lexists on "a/b" fails when "a" is missing.
+    // Link-by-link, because H5Lexists on "a/b" fails when "a" is missing; it throws when "a"
+    // is a dataset, not a group: then "a/b" is not there either.
     std::string prefix;
     std::size_t start = 1;  // names are absolute
-    while (start <= name.size()) {
-      auto end = name.find('/', start);
-      if (end == std::string::npos) end = name.size();
-      prefix = name.substr(0, end);
-      if (!file_.nameExists(prefix)) return false;
-      start = end + 1;
+    try {
+      while (start <= name.size()) {
+        auto end = name.find('/', start);
+        if (end == std::string::npos) end = name.size();
+        prefix = name.substr(0, end);
+        if (!file_.nameExists(prefix)) return false;
+        start = end + 1;
+      }
+    } catch (const H5::Exception&) {
+      return false;
     }
     return true;
+  }
+
+  bool is_group(const std::string& name) const {
+    try {
+      return file_.childObjType(name) == H5O_TYPE_GROUP;
+    } catch (const H5::Exception&) {
+      return false;
+    }
   }
 
   H5::DataSet dataset(const std::string& name, std::size_t rank, hsize_t rows, hsize_t cols) const {
@@ -68,7 +81,7 @@ class Reader {
     auto ds = dataset(name, cols ? 2 : 1, rows, cols);
     const auto d = dims_of(ds);
     std::vector<double> v(d[0] * (cols ? cols : 1));
-    if (!v.empty()) ds.read(v.data(), H5::PredType::NATIVE_DOUBLE);
+    if (!v.empty()) read(ds, v.data(), H5::PredType::NATIVE_DOUBLE, name);
     for (double x : v)
       if (!std::isfinite(x)) throw InputError(path_, name, "contains a non-finite value");
     return v;
@@ -77,7 +90,7 @@ class Reader {
   std::vector<int> ints(const std::string& name, hsize_t rows) const {
     auto ds = dataset(name, 1, rows, 0);
     std::vector<int> v(dims_of(ds)[0]);
-    if (!v.empty()) ds.read(v.data(), H5::PredType::NATIVE_INT);
+    if (!v.empty()) read(ds, v.data(), H5::PredType::NATIVE_INT, name);
     return v;
   }
 
@@ -106,6 +119,17 @@ class Reader {
   const std::string& path() const { return path_; }
 
  private:
+  // HDF5 converts between number types but refuses strings (and other classes); its C++
+  // exceptions do not derive from std::exception, so one let through would abort the command.
+  void read(const H5::DataSet& ds, void* buffer, const H5::PredType& type,
+            const std::string& name) const {
+    try {
+      ds.read(buffer, type);
+    } catch (const H5::Exception&) {
+      throw InputError(path_, name, "cannot be read as numbers");
+    }
+  }
+
   static H5::H5File open(const std::string& path) {
     if (!std::filesystem::exists(path)) throw InputError(path, "", "file does not exist");
     try {
@@ -125,7 +149,19 @@ class Reader {
 ParticleState read_state(const std::filesystem::path& path, const std::string& group) {
   Reader r(path);
   const std::string g = "/" + group;
+  // A group below the root (final, release, snapshots/3): "", "." or ".." as any part of the
+  // name would name the root or climb out of it.
+  for (std::size_t start = 0;;) {
+    const std::size_t end = std::min(group.find('/', start), group.size());
+    const std::string part = group.substr(start, end - start);
+    if (part.empty() || part == "." || part == "..")
+      throw InputError(r.path(), "--group",
+                       "'" + group + "' is not a state group (final, release, snapshots/<i>)");
+    if (end == group.size()) break;
+    start = end + 1;
+  }
   if (!r.has(g)) throw InputError(r.path(), g, "group missing");
+  if (!r.is_group(g)) throw InputError(r.path(), g, "is not a group");
   ParticleState s;
   s.sphere_radius = r.doubles(g + "/sphere_radius", 0);
   const hsize_t m = s.sphere_radius.size();
@@ -148,8 +184,14 @@ ParticleState read_state(const std::filesystem::path& path, const std::string& g
     max_id = std::max(max_id, t);
   }
   if (!r.has("/templates")) throw InputError(r.path(), "/templates", "group missing");
-  for (int t = 0; t <= max_id; ++t)
-    s.template_mass.push_back(r.double_attribute("/templates/" + std::to_string(t), "mass"));
+  for (int t = 0; t <= max_id; ++t) {
+    const std::string name = "/templates/" + std::to_string(t);
+    const double mass = r.double_attribute(name, "mass");
+    // NaN or a negative mass would pass into the bulk density as a number.
+    if (!(mass > 0) || !std::isfinite(mass))
+      throw InputError(r.path(), name + "@mass", "must be a positive finite mass (kg)");
+    s.template_mass.push_back(mass);
+  }
 
   for (double rad : s.sphere_radius)
     if (!(rad > 0)) throw InputError(r.path(), g + "/sphere_radius", "radius <= 0");
