@@ -8,6 +8,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "repose/error.hpp"
+
 namespace repose {
 
 std::filesystem::path temporary_path_for(const std::filesystem::path& final_path) {
@@ -49,16 +51,32 @@ std::vector<std::filesystem::path> remove_stale_temporaries(
   return removed;
 }
 
+void make_output_folder(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  if (dir.empty()) return;
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw InputError(dir.string(), "", "is a file, not a folder: give a folder to write into");
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError(dir.string(), "", "cannot create this output folder: " + ec.message());
+}
+
 void commit_file(const std::filesystem::path& tmp, const std::filesystem::path& final_path) {
   std::error_code ec;
   std::filesystem::rename(tmp, final_path, ec);
-  if (ec)
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
     throw std::runtime_error("cannot rename " + tmp.string() + " to " + final_path.string() + ": " +
                              ec.message());
+  }
 }
 
 void write_text_atomically(const std::filesystem::path& final_path, const std::string& text) {
-  if (final_path.has_parent_path()) std::filesystem::create_directories(final_path.parent_path());
+  std::error_code ec;
+  if (std::filesystem::is_directory(final_path, ec))
+    throw InputError(final_path.string(), "", "is a folder: give the path of a file to write");
+  make_output_folder(final_path.parent_path());
   remove_stale_temporaries(final_path);
   auto tmp = temporary_path_for(final_path);
   {
@@ -66,7 +84,11 @@ void write_text_atomically(const std::filesystem::path& final_path, const std::s
     if (!out) throw std::runtime_error("cannot write " + tmp.string());
     out << text;
     out.flush();
-    if (!out) throw std::runtime_error("error writing " + tmp.string());
+    if (!out) {
+      out.close();
+      std::filesystem::remove(tmp, ec);
+      throw std::runtime_error("error writing " + tmp.string());
+    }
   }
   commit_file(tmp, final_path);
 }

@@ -232,7 +232,7 @@ void write_group(H5::H5File& f, const std::string& name, const ParticleState& s)
 
 void write_state_file(const std::filesystem::path& path, const StateFileContents& c) {
   QuietHdf5 quiet;
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  make_output_folder(path.parent_path());
   const auto tmp = temporary_path_for(path);
   {
     H5::H5File f(tmp.string(), H5F_ACC_TRUNC);

@@ -49,7 +49,7 @@ void request_interrupt() {
 }
 
 RunSummary run_simulation(const SimulationSpec& spec, const std::filesystem::path& out_dir) {
-  std::filesystem::create_directories(out_dir);
+  make_output_folder(out_dir);
   RunSummary sum;
   sum.result_file = out_dir / "result.h5";
   const std::string start_utc = utc_now();
