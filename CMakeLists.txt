@@ -90,4 +90,10 @@ if(REPOSE_TESTS)
   add_dependencies(repose_tests repose)
   catch_discover_tests(repose_tests)
   add_test(NAME source_identity COMMAND bash ${PROJECT_SOURCE_DIR}/tests/build/test_source_identity.sh)
+  # Every input family's bad cases (tests/corpus/README.md): exit 2, file and field named,
+  # nothing written; python3-h5py writes and mutates its state files, Snakemake checks the
+  # workflow config.
+  add_test(NAME input_corpus
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/corpus/run_corpus.py
+                   --engine $<TARGET_FILE:repose>)
 endif()

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Runs every test: installs missing Debian packages, builds, runs the Catch2 unit tests via CTest,
+# Runs every test: installs missing Debian packages, builds, runs the Catch2 unit tests and the
+# bad-input corpus (tests/corpus) via CTest,
 # the workflow's Python unit tests (pytest, tests/python), then the workflow tests (tests/workflow: config rejection, the smoke pipeline end to end,
 # engine-rebuild tracking, the report in headless Chromium, the audit, rule synthetic_proof on
 # made-up summaries, the loop's rounds on made-up discrepancies, its discrepancy rules on a
