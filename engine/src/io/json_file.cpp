@@ -77,11 +77,15 @@ class PathTracker : public nlohmann::json_sax<json> {
     std::string out;
     for (size_t k = 0; k < depth; ++k) {
       const Frame& f = stack_[k];
+      // Appended piece by piece: GCC 12 warns (-Wrestrict, falsely) on "." + key here.
       if (f.object) {
-        out += (out.empty() ? "" : ".") + f.key;
+        if (!out.empty()) out += '.';
+        out += f.key;
       } else {
         const size_t index = pending && k + 1 == stack_.size() ? f.next : f.next - 1;
-        out += "[" + std::to_string(index) + "]";
+        out += '[';
+        out += std::to_string(index);
+        out += ']';
       }
     }
     return out;
