@@ -4,6 +4,7 @@ proportion (the packing fraction stays), so the scales that would reach the targ
 present ones times target / measured."""
 import json
 import os
+import shutil
 import sys
 import tempfile
 
@@ -19,7 +20,14 @@ scales = {k: v for k, v in variety.get("volume_scale", {}).items()
           if isinstance(v, (int, float)) and not isinstance(v, bool)}
 SEED, MU_S, MU_R = 1, 0.3, 0.05  # the fill is recorded before the heap forms: friction barely matters
 
-with tempfile.TemporaryDirectory(prefix="fill-", dir=os.path.dirname(snakemake.output.fill)) as tmp:
+checks = os.path.dirname(snakemake.output.fill)
+# A job killed with SIGKILL cannot remove its scratch folder; Snakemake gives this output to one
+# job at a time, so any scratch folder found now is a dead job's.
+for name in sorted(os.listdir(checks)):
+    if name.startswith("fill-") and os.path.isdir(os.path.join(checks, name)):
+        shutil.rmtree(os.path.join(checks, name))
+        job.log(f"removed {name}, left by an earlier job that did not finish")
+with tempfile.TemporaryDirectory(prefix="fill-", dir=checks) as tmp:
     run = os.path.join(tmp, "run.json")
     cmd = [i.engine, "prepare", "--variety", p.variety_dir, "--container", i.container_config,
            "--materials", i.materials, "--engine", i.engine_defaults,
