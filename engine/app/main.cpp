@@ -5,6 +5,7 @@
 #include <fmt/core.h>
 
 #include "command.hpp"
+#include "command_line.hpp"
 #include "repose/error.hpp"
 #include "repose/version.hpp"
 
@@ -16,21 +17,22 @@ std::vector<Command>& command_registry() {
 }  // namespace repose::app
 
 namespace {
-void print_usage() {
+// On stdout for --help, on stderr after a usage error.
+void print_usage(std::FILE* to = stdout) {
   auto cmds = repose::app::command_registry();
   std::sort(cmds.begin(), cmds.end(), [](auto& a, auto& b) { return a.name < b.name; });
-  fmt::print("repose {} — DEM calibration of corn kernels from angle-of-repose tests\n\n",
+  fmt::print(to, "repose {} — DEM calibration of corn kernels from angle-of-repose tests\n\n",
              repose::engine_version());
   fmt::print(
-      "usage: repose COMMAND [ARGS...]   (repose COMMAND --help for details)\n\ncommands:\n");
-  for (const auto& c : cmds) fmt::print("  {:<12} {}\n", c.name, c.summary);
-  fmt::print("  {:<12} {}\n", "version", "print engine version and git commit");
+      to, "usage: repose COMMAND [ARGS...]   (repose COMMAND --help for details)\n\ncommands:\n");
+  for (const auto& c : cmds) fmt::print(to, "  {:<12} {}\n", c.name, c.summary);
+  fmt::print(to, "  {:<12} {}\n", "version", "print engine version and git commit");
 }
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
-    print_usage();
+    print_usage(argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;
   }
   const std::string name = argv[1];
@@ -53,7 +55,11 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  fmt::print(stderr, "repose: unknown command '{}'\n", name);
-  print_usage();
+  std::vector<std::string> names = {"version"};
+  for (const auto& c : repose::app::command_registry()) names.push_back(c.name);
+  const auto near = repose::app::closest_name(name, names);
+  fmt::print(stderr, "repose: unknown command '{}'{}\n\n", name,
+             near ? fmt::format(" (did you mean '{}'?)", *near) : std::string());
+  print_usage(stderr);
   return 2;
 }

@@ -50,6 +50,21 @@ TEST_CASE("a misspelt option is refused by name, with the closest one suggested"
   CHECK(far.err.find("did you mean") == std::string::npos);
 }
 
+TEST_CASE("an unknown command is refused on stderr with the closest one suggested", "[cli]") {
+  cli::Workdir w("cli_command");
+  const auto r = w.repose("simmulate run.json");
+  CHECK(r.exit_code == 2);
+  CHECK(r.out.empty());
+  CHECK(r.err.find("unknown command 'simmulate' (did you mean 'simulate'?)") != std::string::npos);
+  CHECK(r.err.find("usage: repose COMMAND") != std::string::npos);
+  const auto none = w.repose("");
+  CHECK(none.exit_code == 2);
+  CHECK(none.out.empty());
+  const auto help = w.repose("--help");
+  CHECK(help.exit_code == 0);
+  CHECK(help.out.find("usage: repose COMMAND") != std::string::npos);
+}
+
 TEST_CASE("usage errors go to stderr with exit 2; help to stdout with exit 0", "[cli]") {
   cli::Workdir w("cli_usage");
   for (const char* cmd : {"simulate", "bench", "prepare", "measure", "fit", "solve", "discrepancy",
