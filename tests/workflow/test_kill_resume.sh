@@ -35,7 +35,7 @@ resume_and_audit() {
   if ! unlock; then
     fail "$name" "unlock-stale.sh failed: $(tail -3 "$LOG")"; return
   fi
-  if ! "$SNAKEMAKE" "${ARGS[@]}" >> "$LOG" 2>&1; then
+  if ! "$SNAKEMAKE" "${ARGS[@]}" "${EXTRA[@]}" >> "$LOG" 2>&1; then
     fail "$name" "the resume failed: $(grep -m3 -iE 'error|exception' "$LOG")"; return
   fi
   local out rc
@@ -47,9 +47,12 @@ resume_and_audit() {
   fi
 }
 
-# Each drill asks for a little work (--forcerun): the fill-height check (one simulation, which
-# only rule all reads) and the heap figure (a Python rule, which only the report reads), so
-# that the resume is short; the resume is always the plain command.
+# Each drill asks for a little work (--forcerun): the fill-height check (one simulation) and the
+# heap figure (a Python rule, which only the report reads), so that the resume is short. The
+# resume is the same command again, as documented: the plain command would not do after a
+# killed --forcerun, since Snakemake deleted the forced job's outputs when it started it and
+# does not remake a missing intermediate file (heaps.png) while what was made from it (the
+# report) is up to date.
 # 1. Inside the engine: the fill's simulation is running when the group dies.
 LOG=$WORK/kill-drill-engine.log
 EXTRA=(--forcerun fill_height)
