@@ -6,6 +6,8 @@
 #include <system_error>
 #include <vector>
 
+#include <fmt/core.h>
+
 #include "repose/error.hpp"
 
 namespace repose::io {
@@ -105,9 +107,9 @@ json parse_json_text(const std::string& text, const std::string& file) {
     PathTracker tracker;
     json::sax_parse(text, &tracker);
     if (!tracker.repeated.empty())
-      throw InputError(file, tracker.where,
-                       "key '" + tracker.repeated +
-                           "' is given twice in one object: give each key once");
+      throw InputError(
+          file, tracker.where,
+          "key '" + tracker.repeated + "' is given twice in one object: give each key once");
     return j;
   } catch (const json::exception& e) {
     if (e.id == 406) {  // out_of_range: a number beyond a double, e.g. 1e999
@@ -130,6 +132,20 @@ json read_json_file(const std::filesystem::path& path, const std::string& what) 
   ss << in.rdbuf();
   if (in.bad()) throw InputError(path.string(), "", "cannot read the " + what);
   return parse_json_text(ss.str(), path.string());
+}
+
+void allow_only(const nlohmann::json& j, std::initializer_list<const char*> allowed,
+                const std::string& file, const std::string& at) {
+  if (!j.is_object()) return;
+  for (const auto& [key, value] : j.items()) {
+    bool known = false;
+    for (const char* a : allowed) known = known || key == a;
+    if (known) continue;
+    std::string list;
+    for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+    throw InputError(file, at.empty() ? key : at + "." + key,
+                     fmt::format("unknown key (allowed: {})", list));
+  }
 }
 
 }  // namespace repose::io

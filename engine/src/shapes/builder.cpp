@@ -5,6 +5,7 @@
 
 #include <fmt/core.h>
 
+#include "io/json_file.hpp"
 #include "repose/error.hpp"
 #include "repose/shapes/mesh.hpp"
 #include "repose/version.hpp"
@@ -54,6 +55,9 @@ ClumpTemplate build_template(const BuildRequest& rq) {
 }
 
 namespace {
+
+using io::allow_only;
+
 double positive_number(const nlohmann::json& j, const std::string& file, const std::string& field) {
   if (!j.is_number() || !(j.get<double>() > 0))
     throw InputError(file, field, "must be a positive number");
@@ -64,24 +68,9 @@ int count_field(const nlohmann::json& j, const std::string& file, const std::str
                 int hi) {
   if (!j.is_number_integer() || (j.is_number_unsigned() && j.get<std::uint64_t>() > 1u << 30) ||
       j.get<long>() < lo || j.get<long>() > hi)
-    throw InputError(file, field, fmt::format("must be an integer in {}..{}, got {}", lo, hi,
-                                              j.dump()));
+    throw InputError(file, field,
+                     fmt::format("must be an integer in {}..{}, got {}", lo, hi, j.dump()));
   return static_cast<int>(j.get<long>());
-}
-
-// Keys not in `allowed` are errors, as in run files: a misspelt "spheres" would otherwise
-// build the default count without a word.
-void allow_only(const nlohmann::json& j, std::initializer_list<const char*> allowed,
-                const std::string& file, const std::string& at) {
-  for (const auto& [key, value] : j.items()) {
-    bool known = false;
-    for (const char* a : allowed) known = known || key == a;
-    if (known) continue;
-    std::string list;
-    for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-    throw InputError(file, at.empty() ? key : at + "." + key,
-                     fmt::format("unknown key (allowed: {})", list));
-  }
 }
 
 std::string string_field(const nlohmann::json& j, const std::string& key,

@@ -14,6 +14,8 @@
 namespace repose::variety {
 namespace {
 
+using io::allow_only;
+
 using nlohmann::json;
 
 // Measured shares are rounded to a tenth of a percent, or to whole kernels of a small sample.
@@ -21,22 +23,6 @@ constexpr double kShareSumTolerancePercent = 1.0;
 
 json read_json(const std::filesystem::path& path, const std::string& what) {
   return io::read_json_file(path, what);
-}
-
-// Keys not in `allowed` are errors, as in run files: a misspelt key would otherwise be ignored
-// (a misspelt size_distribution would silently turn the distribution off).
-void allow_only(const json& j, std::initializer_list<const char*> allowed, const std::string& file,
-                const std::string& at) {
-  if (!j.is_object()) return;  // the type is checked where the value is read
-  for (const auto& [key, value] : j.items()) {
-    bool known = false;
-    for (const char* a : allowed) known = known || key == a;
-    if (known) continue;
-    std::string list;
-    for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-    throw InputError(file, at.empty() ? key : at + "." + key,
-                     fmt::format("unknown key (allowed: {})", list));
-  }
 }
 
 const json& need(const json& j, const std::string& key, const std::string& file,
@@ -261,15 +247,15 @@ Variety load_variety(const std::filesystem::path& dir, const std::filesystem::pa
     fc.container = need_string(f, "container", vf, at + ".container");
     const double count = need_positive(f, "count", vf, at + ".count");
     if (count != std::floor(count) || count > static_cast<double>(kMaxClumpCount))
-      throw InputError(vf, at + ".count",
-                       fmt::format("{} is not a whole number of kernels in 1..{}", count,
-                                   kMaxClumpCount));
+      throw InputError(
+          vf, at + ".count",
+          fmt::format("{} is not a whole number of kernels in 1..{}", count, kMaxClumpCount));
     fc.count = static_cast<long>(count);
     fc.target_height = need_positive(f, "target_height_m", vf, at + ".target_height_m");
     if (fc.target_height > 10)
-      throw InputError(vf, at + ".target_height_m",
-                       fmt::format("{} m is not a fill height in a laboratory container",
-                                   fc.target_height));
+      throw InputError(
+          vf, at + ".target_height_m",
+          fmt::format("{} m is not a fill height in a laboratory container", fc.target_height));
     v.fill = fc;
   }
 
