@@ -69,7 +69,7 @@ def main():
         "seed": a.seed,
         "threads": 1,
         "time": {"step": dt},
-        "rolling_model": "cdt",
+        "contact": {"rolling": "cdt"},
         "skin": SKIN,
         "materials": {"corn": CORN, "aluminium": ALU},
         "interactions": [

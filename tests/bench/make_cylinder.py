@@ -106,7 +106,7 @@ def main():
     r["name"] = "bench-cylinder"
     r["seed"] = a.seed
     r["threads"] = 1
-    r["rolling_model"] = "cdt"
+    r["contact"] = {"rolling": "cdt"}
     r["time"] = {"step": dt, "stiffness_scale": scale}
     r["skin"] = skin
     r["insertions"] = [dict(ins, region=reg, count=a.kernels, start=0, duration=a.fill_time,

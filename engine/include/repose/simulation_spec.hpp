@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "repose/clump_template.hpp"
+#include "repose/contact/contact_choice.hpp"
 #include "repose/material.hpp"
-#include "repose/rolling_model.hpp"
 #include "repose/types.hpp"
 #include "repose/wall.hpp"
 
@@ -78,7 +78,7 @@ struct SimulationSpec {
   double rayleigh_time = 0;
   double stiffness_scale = 1.0;
   double skin = 0;  // Verlet skin (m); 0: chosen from the smallest sphere
-  RollingModel rolling = RollingModel::kConstantTorque;
+  ContactChoice contact = default_contact_choice();  // the contact law's sub-models
   MaterialTable materials;
   std::vector<ClumpTemplate> templates;
   std::vector<Wall> walls;

@@ -22,12 +22,6 @@ struct ContactInput {
   double dt;
 };
 
-// Per-contact memory carried from step to step.
-struct ContactHistory {
-  Vec3 tangential{0, 0, 0};  // accumulated tangential overlap (m)
-  Vec3 rolling{0, 0, 0};     // rolling spring torque (N m), EPSD model only
-};
-
 struct ContactOutput {
   Vec3 force_on_i{0, 0, 0};          // normal + tangential; j gets the opposite
   Vec3 torque_i{0, 0, 0};            // extra torques (not from the force's lever arm) on i

@@ -2,16 +2,25 @@
 // tau_i = -mu_r Fn R_i omega_i/|omega_i|, with R_i the distance from the clump's centre of mass
 // to the contact point. Each body gets its own torque from its own spin. The torque may only stop
 // a rotation, never reverse it, so it is returned as a "resisting" torque that the integrator
-// clamps (see dynamics/rigid_body_step.hpp). The spin direction omega/|omega| is kept per clump
+// clamps (see solver/rigid_body_step.hpp). The spin direction omega/|omega| is kept per clump
 // by the solver (ContactInput::spin_dir_i), so a contact takes only the lever's length.
 #pragma once
 #include <cmath>
 
-#include "contact/contact_input.hpp"
+#include "contact/sub_model.hpp"
 
 namespace repose::contact {
 
 struct RollingConstantTorque {
+  static constexpr const char* kName = "constant_torque";
+  static constexpr const char* kSummary =
+      "EDEM standard (type A): tau_i = -mu_r Fn R_i w_i/|w_i|, clamped so it only stops a spin";
+  static constexpr NoParameters kParameters{};
+  static constexpr int kHistorySlots = 0;
+  static constexpr std::array<const char*, 1> kPairProperties{"rolling_friction"};
+  static constexpr bool kNeedsSpinDirection = true;
+  explicit RollingConstantTorque(const ContactSelection&) {}
+
   static void evaluate(const ContactInput& c, double mu_r, double normal_force, bool j_is_body,
                        ContactOutput& out) {
     if (mu_r <= 0 || normal_force <= 0) return;
@@ -21,6 +30,10 @@ struct RollingConstantTorque {
     if (!j_is_body) return;
     if (c.spin_dir_j.squaredNorm() > 0)
       out.resisting_torque_j -= (m * c.arm_j.norm()) * c.spin_dir_j;
+  }
+  void evaluate(const PairConstants& pk, const ContactInput& c, const NormalResult& /*n*/,
+                double normal_force, bool j_is_body, Vec3* /*history*/, ContactOutput& out) const {
+    evaluate(c, pk.k.mu_r, normal_force, j_is_body, out);
   }
 };
 

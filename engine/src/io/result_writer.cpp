@@ -120,7 +120,8 @@ void ResultWriter::finish(const Solver& s, const TimeSeries& ts, const RunSummar
   write_double_attribute(meta, "rayleigh_time", spec_.rayleigh_time);
   write_double_attribute(meta, "step_fraction", spec_.step_fraction);
   write_double_attribute(meta, "stiffness_scale", spec_.stiffness_scale);
-  write_string_attribute(meta, "rolling_model", to_string(spec_.rolling));
+  write_string_attribute(meta, "rolling_model", spec_.contact[ContactKind::kRolling].model);
+  write_string_attribute(meta, "contact_json", spec_.contact.to_json().dump());
   write_string_attribute(meta, "start_utc", start_utc);
   write_string_attribute(meta, "end_utc", end_utc);
   write_double_attribute(meta, "wall_time_s", sum.wall_time);

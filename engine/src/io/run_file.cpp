@@ -189,7 +189,7 @@ void check_room(const JsonCursor& doc, const SimulationSpec& spec) {
 
 SimulationSpec parse_run(const nlohmann::json& j, const std::string& file) {
   JsonCursor doc(j, file);
-  doc.allow_only({"name", "seed", "threads", "gravity", "time", "rolling_model", "materials",
+  doc.allow_only({"name", "seed", "threads", "gravity", "time", "contact", "rolling_model", "materials",
                   "interactions", "templates", "walls", "particles", "insertions", "output", "stop",
                   "skin", "source"});
   SimulationSpec spec;
@@ -201,17 +201,9 @@ SimulationSpec parse_run(const nlohmann::json& j, const std::string& file) {
   spec.threads = static_cast<int>(doc.integer("threads", 1, 1, kMaxThreads));
   spec.gravity = doc.vec3("gravity", Vec3(0, 0, -9.81));
   spec.skin = doc.non_negative("skin", 0.0);
-  const std::string rolling = doc.string("rolling_model", "constant_torque");
-  if (rolling == "constant_torque") {
-    spec.rolling = RollingModel::kConstantTorque;
-  } else if (rolling == "cdt") {
-    spec.rolling = RollingModel::kCdt;
-  } else if (rolling == "epsd") {
-    spec.rolling = RollingModel::kEpsd;
-  } else {
-    doc.fail("rolling_model", "unknown model '" + rolling + "' (constant_torque, cdt, epsd)");
-  }
+  spec.contact = io::parse_contact(doc);
   io::parse_materials(doc, spec);
+  io::check_pair_properties(doc, spec.contact);
   io::parse_templates(doc, spec);
   io::parse_walls(doc, spec);
   parse_particles(doc, spec);

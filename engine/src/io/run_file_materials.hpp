@@ -14,6 +14,12 @@ Interaction parse_interaction_values(const JsonCursor& in);
 void parse_templates(const JsonCursor& doc, SimulationSpec& spec);
 void parse_walls(const JsonCursor& doc, SimulationSpec& spec);
 Region parse_region(const JsonCursor& r);
+// The "contact" block (defaults for what it leaves out); a run file's old "rolling_model" key
+// is refused with the block that replaces it.
+ContactChoice parse_contact(const JsonCursor& doc);
+// Every non-zero optional interaction property (rolling_friction, cohesion_energy_density) must
+// be read by one of the selected models.
+void check_pair_properties(const JsonCursor& doc, const ContactChoice& choice);
 int material_index(const JsonCursor& c, const std::string& key, const SimulationSpec& spec);
 
 }  // namespace repose::io

@@ -12,6 +12,7 @@
 #include <fmt/core.h>
 #include <Eigen/Dense>
 
+#include "repose/contact/contact_choice.hpp"
 #include "repose/error.hpp"
 
 namespace repose::scenario {
@@ -63,6 +64,11 @@ void wall_rolling_friction(json& run, double theta) {
   scale_wall_interactions(run, "rolling_friction", 1 + theta);
 }
 
+// The assembled file names every kind's model (prepare writes the whole contact block).
+json& contact_entry(json& run, ContactKind kind) {
+  return run.at("contact").at(to_string(kind));
+}
+
 void cohesion(json& run, double theta) {
   const std::string kernel = kernel_material(run);
   for (auto& it : run.at("interactions")) {
@@ -72,11 +78,11 @@ void cohesion(json& run, double theta) {
     else if (theta != 0)  // absent means 0 to the engine
       it["cohesion_energy_density"] = theta;
   }
+  // An energy density needs a model that reads it.
+  json& model = contact_entry(run, ContactKind::kCohesion);
+  if (theta != 0 && model == "none") model = "linear";
 }
 
-void rolling_model_epsd(json& run, double theta) {
-  if (theta == 1) run["rolling_model"] = "epsd";
-}
 
 // The long axis is that of the second moment of the sphere centres about their centroid (not
 // of the clump's inertia): it needs no volume integration and is what the stretch acts on.
@@ -128,7 +134,7 @@ void stiffness_scale(json& run, double theta) {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-const std::vector<Effect> kEffects{
+const std::vector<Effect> kFixedEffects{
     {"size_std",
      "relative sd of the kernel size factor (normal); replaces the variety's",
      "0 <= theta < 1/3",
@@ -149,11 +155,6 @@ const std::vector<Effect> kEffects{
      "theta >= 0",
      {0.0, kInf, true, true},
      &cohesion},
-    {"rolling_model_epsd",
-     "1: rolling model 'epsd' (elastic-plastic spring-dashpot, type C)",
-     "theta = 0 or 1",
-     {0.0, 1.0, true, true, true},
-     &rolling_model_epsd},
     {"aspect_scale",
      "sphere centres x(1+theta) along the long axis, x(1+theta)^-1/2 across",
      "theta > -0.5",
@@ -165,6 +166,33 @@ const std::vector<Effect> kEffects{
      {-3.0, 1.0, true, true},
      &stiffness_scale},
 };
+
+// A switch to every registered contact model but its kind's default; after the fixed effect
+// `cohesion`, whose continuous strength switches the cohesion model on.
+std::vector<Effect> all_effects() {
+  std::vector<Effect> list;
+  for (const Effect& e : kFixedEffects) {
+    list.push_back(e);
+    if (e.name != "cohesion") continue;
+    for (const ContactKind kind : kContactKinds) {
+      if (kind == ContactKind::kCohesion) continue;
+      for (const ContactModelInfo& m : contact_models(kind)) {
+        if (m.is_default) continue;
+        const json entry = to_json(default_selection(kind, m.name));
+        list.push_back({fmt::format("{}_model_{}", to_string(kind), m.name),
+                        fmt::format("1: {} model '{}' ({})", to_string(kind), m.name, m.summary),
+                        "theta = 0 or 1",
+                        {0.0, 1.0, true, true, true},
+                        [kind, entry](json& run, double theta) {
+                          if (theta == 1) contact_entry(run, kind) = entry;
+                        }});
+      }
+    }
+  }
+  return list;
+}
+
+const std::vector<Effect> kEffects = all_effects();
 
 std::string known_names() {
   std::string s;

@@ -146,11 +146,11 @@ json insertion(const variety::Variety& v, const Container& c) {
           {"scale", scale}};
 }
 
-// Time step, rolling model, output: data/engine_defaults.json (docs/scenarios.md says why).
+// Time step, contact models, output: data/engine_defaults.json (docs/scenarios.md says why).
 void add_engine_defaults(json& run, const std::filesystem::path& path) {
   const json file = read_json(path, "engine defaults file");
   JsonCursor doc(file, path.string());
-  doc.allow_only({"source", "notes", "time", "rolling_model", "threads", "output"});
+  doc.allow_only({"source", "notes", "time", "contact", "rolling_model", "threads", "output"});
   const JsonCursor t = doc.at("time");
   t.allow_only({"step_fraction", "stiffness_scale", "source"});
   run["time"] = {{"step_fraction", t.positive("step_fraction")},
@@ -159,10 +159,8 @@ void add_engine_defaults(json& run, const std::filesystem::path& path) {
   if (run["time"]["step_fraction"].get<double>() > kMaxRayleighFraction)
     t.fail("step_fraction", "must be at most " + std::to_string(kMaxRayleighFraction) +
                                 " of the Rayleigh time (stability)");
-  const std::string rolling = doc.string("rolling_model");
-  if (rolling != "constant_torque" && rolling != "cdt" && rolling != "epsd")
-    doc.fail("rolling_model", "unknown model '" + rolling + "' (constant_torque, cdt, epsd)");
-  run["rolling_model"] = rolling;
+  // Every kind spelled out, so that --set and the effects find each model's field.
+  run["contact"] = io::parse_contact(doc).to_json();
   run["threads"] = doc.integer("threads", 1, 1, kMaxThreads);
   const JsonCursor o = doc.at("output");
   o.allow_only({"timeseries_interval", "snapshot_interval", "progress_interval", "source"});

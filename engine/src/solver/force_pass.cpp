@@ -5,6 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <type_traits>
+#include <variant>
 
 #include "solver/solver_state.hpp"
 
@@ -41,8 +44,9 @@ void Solver::State::rebuild_neighbors() {
   ++rebuilds;
 }
 
-void Solver::State::compute_forces() {
-  if (rebuild_needed()) rebuild_neighbors();
+// Compiled once per combination of contact models, so each model's code is inlined here.
+template <class Law>
+void Solver::State::contact_pass(const Law& law) {
   const int nc = static_cast<int>(c.size());
   const int nw = static_cast<int>(spec.walls.size());
   const int nt = spec.threads;
@@ -71,7 +75,7 @@ void Solver::State::compute_forces() {
     a.wall_contacts.assign(nw, 0);
     contact::ContactInput in;
     in.dt = dt;
-    const bool need_spin_dir = law.rolling == RollingModel::kConstantTorque;
+    constexpr bool need_spin_dir = Law::kNeedsSpinDirection;
 #pragma omp for schedule(static) nowait
     for (int i = 0; i < ns; ++i) {
       const int p0 = pairs.start[i], p1 = pairs.start[i + 1];
@@ -85,7 +89,7 @@ void Solver::State::compute_forces() {
       const double mi = c.mass[ci];
       const contact::PairConstants* const krow = &coeff[s.material[i] * n_materials];
       in.omega_i = wi;
-      if (need_spin_dir) in.spin_dir_i = c.spin_dir[ci];
+      if constexpr (need_spin_dir) in.spin_dir_i = c.spin_dir[ci];
       Vec3 fi = Vec3::Zero(), ti = Vec3::Zero(), resi = Vec3::Zero();
       for (int p = p0; p < p1; ++p) {
         const int j = pairs.j[p];
@@ -109,7 +113,7 @@ void Solver::State::compute_forces() {
         in.arm_j = cp - c.x[cj];
         in.omega_j = c.omega[cj];
         in.v_rel = (vi + wi.cross(in.arm_i)) - (c.v[cj] + in.omega_j.cross(in.arm_j));
-        if (need_spin_dir) in.spin_dir_j = c.spin_dir[cj];
+        if constexpr (need_spin_dir) in.spin_dir_j = c.spin_dir[cj];
         const auto out = law.evaluate(krow[s.material[j]], in, pairs.history[p], true);
         fi += out.force_on_i;
         force[cj] -= out.force_on_i;
@@ -153,7 +157,7 @@ void Solver::State::compute_forces() {
         const Vec3 cp = s.pos[i] - (ri - 0.5 * in.overlap) * in.normal;
         in.arm_i = cp - c.x[ci];
         in.omega_i = c.omega[ci];
-        if (need_spin_dir) in.spin_dir_i = c.spin_dir[ci];
+        if constexpr (need_spin_dir) in.spin_dir_i = c.spin_dir[ci];
         in.v_rel = c.v[ci] + in.omega_i.cross(in.arm_i) - wall_vel[w];
         const auto out = law.evaluate(k(s.material[i], wall.material), in, hist, false);
         force[ci] += out.force_on_i;
@@ -181,6 +185,18 @@ void Solver::State::compute_forces() {
     counts.particle += a.particle_contacts;
     for (int w = 0; w < nw; ++w) counts.per_wall[w] += a.wall_contacts[w];
   }
+}
+
+void Solver::State::compute_forces() {
+  if (rebuild_needed()) rebuild_neighbors();
+  std::visit(
+      [this](const auto& l) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(l)>, std::monostate>)
+          throw std::logic_error("Solver: no contact law");
+        else
+          contact_pass(l);
+      },
+      law);
 }
 
 }  // namespace repose

@@ -4,7 +4,7 @@
 #pragma once
 #include <vector>
 
-#include "contact/contact_input.hpp"
+#include "contact/contact_history.hpp"
 #include "repose/types.hpp"
 
 namespace repose {

@@ -13,7 +13,7 @@ Solver::Solver(const SimulationSpec& spec) : s_(std::make_unique<State>()) {
   State& st = *s_;
   st.spec = spec;
   if (st.spec.threads < 1) st.spec.threads = 1;
-  st.law.rolling = spec.rolling;
+  st.law = contact::make_contact_law(spec.contact);
   for (const auto& k : spec.materials.pair_coefficients(spec.stiffness_scale))
     st.coeff.emplace_back(k);
   st.n_materials = spec.materials.size();

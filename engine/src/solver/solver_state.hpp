@@ -4,7 +4,6 @@
 #pragma once
 #include <vector>
 
-#include "contact/contact_input.hpp"
 #include "contact/contact_law.hpp"
 #include "repose/solver.hpp"
 #include "solver/neighbor_list.hpp"
@@ -43,7 +42,7 @@ struct ThreadAccumulators {
 
 struct Solver::State {
   SimulationSpec spec;
-  contact::ContactLaw law;
+  contact::AnyContactLaw law;  // the run's models, resolved once
   std::vector<contact::PairConstants> coeff;  // material pair a * n_materials + b
   int n_materials = 0;
   double t = 0, dt = 0;
@@ -67,6 +66,8 @@ struct Solver::State {
   void rebuild_neighbors();
   bool rebuild_needed() const;
   void compute_forces();
+  template <class Law>
+  void contact_pass(const Law& law);  // sphere-sphere and sphere-wall contacts
   void kick_and_drift();  // first half of the step
   void kick();            // second half
 };

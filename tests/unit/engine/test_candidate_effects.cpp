@@ -21,6 +21,7 @@ SimulationSpec cohesive_floor(double energy_density, double g) {
       spec.materials.set_interaction(a, b, in);
     }
   spec.gravity = Vec3(0, 0, g);
+  spec.contact[ContactKind::kCohesion] = default_selection(ContactKind::kCohesion, "linear");
   spec.walls.push_back(test::plane_wall("floor", Vec3::Zero(), Vec3(0, 0, 1)));
   return spec;
 }
@@ -81,7 +82,7 @@ TEST_CASE("EPSD rolling resistance decelerates a rolling sphere at 5/7 mu_r g an
   const double mu_r = 0.05, v0 = 0.5, g = 9.81;
   auto spec = test::sphere_scene(kR, 0.5, 0.5, mu_r, 1e8, 0.05);
   spec.gravity = Vec3(0, 0, -g);
-  spec.rolling = RollingModel::kEpsd;
+  spec.contact[ContactKind::kRolling] = default_selection(ContactKind::kRolling, "epsd");
   spec.walls.push_back(test::plane_wall("floor", Vec3::Zero(), Vec3(0, 0, 1)));
   const double m = spec.templates[0].mass;
   const double z =

@@ -11,10 +11,10 @@ using namespace repose;
 namespace {
 constexpr double kR = 0.005, kG = 9.81;
 
-SimulationSpec floor_scene(double mu_s, double mu_r, RollingModel model) {
+SimulationSpec floor_scene(double mu_s, double mu_r, const std::string& rolling) {
   auto spec = test::sphere_scene(kR, 0.5, mu_s, mu_r, 1e8, 0.05);
   spec.gravity = Vec3(0, 0, -kG);
-  spec.rolling = model;
+  spec.contact[ContactKind::kRolling] = default_selection(ContactKind::kRolling, rolling);
   spec.walls.push_back(test::plane_wall("floor", Vec3::Zero(), Vec3(0, 0, 1)));
   return spec;
 }
@@ -31,7 +31,7 @@ double resting_height(const SimulationSpec& spec) {
 TEST_CASE("a sliding sphere decelerates at mu_s g and rolls on at 5/7 of its speed",
           "[engine][friction]") {
   const double mu_s = 0.3, v0 = 1.0;
-  auto spec = floor_scene(mu_s, 0.0, RollingModel::kConstantTorque);
+  auto spec = floor_scene(mu_s, 0.0, "constant_torque");
   Solver s(spec);
   s.add_clump({0, Vec3(0, 0, resting_height(spec)), Quat::Identity(), Vec3(v0, 0, 0)});
   const double t_roll = 2 * v0 / (7 * mu_s * kG);  // theory: sliding ends here
@@ -53,8 +53,8 @@ TEST_CASE("a sliding sphere decelerates at mu_s g and rolls on at 5/7 of its spe
 TEST_CASE("rolling friction decelerates a rolling sphere as the torque law predicts",
           "[engine][friction]") {
   const double mu_r = 0.05, v0 = 0.5;
-  for (auto model : {RollingModel::kConstantTorque, RollingModel::kCdt}) {
-    INFO("model " << to_string(model));
+  for (const std::string model : {"constant_torque", "cdt"}) {
+    INFO("model " << model);
     auto spec = floor_scene(0.5, mu_r, model);
     Solver s(spec);
     s.add_clump({0, Vec3(0, 0, resting_height(spec)), Quat::Identity(), Vec3(v0, 0, 0),
@@ -72,7 +72,7 @@ TEST_CASE("rolling friction decelerates a rolling sphere as the torque law predi
       }
     }
     CHECK(test::least_squares_slope(ts, vs) == Approx(-decel).epsilon(0.02));
-    if (model == RollingModel::kConstantTorque) {
+    if (model == "constant_torque") {
       // The torque stops the sphere and does not set it rolling backwards.
       double v_min = 1;
       while (s.time() < 1.5 * t_stop) {

@@ -136,8 +136,14 @@ TEST_CASE("effects: each changes exactly its own fields", "[scenario][effects]")
                j["interactions"][k]["rolling_friction"].get<double>() * (1 + -0.5);
        }},
       {"cohesion", 250.0,
-       [&](json& j) { j["interactions"][corn]["cohesion_energy_density"] = 250.0; }},
-      {"rolling_model_epsd", 1.0, [](json& j) { j["rolling_model"] = "epsd"; }},
+       [&](json& j) {
+         j["interactions"][corn]["cohesion_energy_density"] = 250.0;
+         j["contact"]["cohesion"] = "linear";  // the model that reads it
+       }},
+      // One switch per registered contact model that is not its kind's default.
+      {"rolling_model_cdt", 1.0, [](json& j) { j["contact"]["rolling"] = "cdt"; }},
+      {"rolling_model_epsd", 1.0,
+       [](json& j) { j["contact"]["rolling"] = {{"model", "epsd"}, {"damping_ratio", 0.3}}; }},
       {"stiffness_scale", -1.0,
        [](json& j) {
          j["time"]["stiffness_scale"] =
@@ -280,13 +286,14 @@ TEST_CASE("prepare --effect on the command line: recorded, before --set, listed 
   const auto out = d / "run.json";
   REQUIRE(repose_cli(prepare_args(kTiny, kBox, out,
                                   "--effect cohesion=100 --effect stiffness_scale=-1 "
-                                  "--effect rolling_model_epsd=1 --set rolling_model=cdt"),
+                                  "--effect rolling_model_epsd=1 --set contact.rolling.damping_ratio=0.5"),
                      d)
               .exit_code == 0);
   const json j = load_json(out);
   CHECK(j["source"]["effects"] ==
         json{{"cohesion", 100.0}, {"stiffness_scale", -1.0}, {"rolling_model_epsd", 1.0}});
-  CHECK(j["rolling_model"] == "cdt");  // --set has the last word
+  // --set has the last word
+  CHECK(j["contact"]["rolling"] == json{{"model", "epsd"}, {"damping_ratio", 0.5}});
   const auto spec = repose::load_run_file(out);
   CHECK(spec.stiffness_scale == Approx(0.001));
   CHECK(spec.materials.interaction(spec.materials.index_of("corn"), spec.materials.index_of("corn"))

@@ -3,6 +3,7 @@
 // run file. theta = 0 leaves the file exactly as it was, because the closing-the-loop stage
 // (docs/discrepancy.md) takes finite differences in theta from the base model.
 #pragma once
+#include <functional>
 #include <limits>
 #include <string>
 #include <utility>
@@ -28,10 +29,12 @@ struct Effect {
   std::string meaning;  // one line: what theta is
   std::string range;    // the valid theta, as written in messages and the help text
   ThetaRange bounds;
-  void (*apply)(nlohmann::json& run, double theta);
+  std::function<void(nlohmann::json& run, double theta)> apply;
 };
 
-// Every known effect; adding an effect is adding an entry in effects.cpp.
+// Every known effect; adding an effect is adding an entry in effects.cpp. Every contact model
+// that is not its kind's default is a switch effect of its own, "<kind>_model_<name>" (cohesion
+// aside: its effect is the continuous `cohesion`), taken from the registry.
 const std::vector<Effect>& effects();
 
 // The effect called `name`; otherwise an InputError for "--effect NAME" listing the known ones.

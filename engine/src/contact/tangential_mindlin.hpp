@@ -5,17 +5,25 @@
 // Coulomb limit the spring itself is cut back to it (not only the force), so sliding does not
 // store energy that would snap back; during sliding the damping term is dropped, as in LIGGGHTS.
 //
-// The caller passes St and the damping coefficient c_t (both from the pair's constants and the
-// contact radius). Lengths are compared squared, so the square roots are taken only where a
-// length is rescaled: one for the tangent-plane rotation, one while sliding.
+// Lengths are compared squared, so the square roots are taken only where a length is rescaled:
+// one for the tangent-plane rotation, one while sliding.
 #pragma once
 #include <cmath>
 
-#include "contact/contact_input.hpp"
+#include "contact/sub_model.hpp"
 
 namespace repose::contact {
 
 struct MindlinTangential {
+  static constexpr const char* kName = "mindlin";
+  static constexpr const char* kSummary =
+      "Mindlin no-slip spring St = 8 G* a with history, Coulomb cap mu_s Fn";
+  static constexpr NoParameters kParameters{};
+  static constexpr int kHistorySlots = 1;  // the accumulated tangential overlap (m)
+  static constexpr std::array<const char*, 1> kPairProperties{"static_friction"};
+  explicit MindlinTangential(const ContactSelection&) {}
+
+  // st: the spring stiffness, damping: its dashpot coefficient.
   static Vec3 evaluate(const ContactInput& c, double st, double damping, double mu_s,
                        double normal_force, Vec3& history) {
     const Vec3& n = c.normal;
@@ -41,6 +49,11 @@ struct MindlinTangential {
       return spring;
     }
     return spring - damping * vt;
+  }
+  Vec3 evaluate(const PairConstants& pk, const ContactInput& c, const NormalResult& n,
+                double damping, double normal_force, Vec3* history) const {
+    return evaluate(c, pk.st_per_a * n.contact_radius, damping, pk.k.mu_s, normal_force,
+                    history[0]);
   }
 };
 

@@ -1,0 +1,26 @@
+// A contact's memory from step to step, laid out from what the registered models declare.
+#pragma once
+#include <array>
+
+#include "contact/registry.hpp"
+
+namespace repose::contact {
+
+// Where each kind's history lies in a contact's memory: the kinds one after another, each with
+// the room of its most demanding model.
+inline constexpr int kNormalSlot = 0;
+inline constexpr int kDampingSlot = kNormalSlot + NormalModels::history_slots;
+inline constexpr int kTangentialSlot = kDampingSlot + DampingModels::history_slots;
+inline constexpr int kRollingSlot = kTangentialSlot + TangentialModels::history_slots;
+inline constexpr int kCohesionSlot = kRollingSlot + RollingModels::history_slots;
+inline constexpr int kHistorySlots = kCohesionSlot + CohesionModels::history_slots;
+
+// Per-contact memory carried from step to step, zero for a new contact.
+struct ContactHistory {
+  std::array<Vec3, kHistorySlots> slot;
+  ContactHistory() {
+    for (auto& v : slot) v.setZero();
+  }
+};
+
+}  // namespace repose::contact
