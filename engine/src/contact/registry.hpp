@@ -9,6 +9,7 @@
 #include "contact/rolling_cdt.hpp"
 #include "contact/rolling_constant_torque.hpp"
 #include "contact/rolling_epsd.hpp"
+#include "contact/rolling_epsd2.hpp"
 #include "contact/tangential_mindlin.hpp"
 
 namespace repose::contact {
@@ -16,7 +17,7 @@ namespace repose::contact {
 using NormalModels = ModelList<HertzNormal>;
 using DampingModels = ModelList<ViscoelasticDamping>;
 using TangentialModels = ModelList<MindlinTangential>;
-using RollingModels = ModelList<RollingConstantTorque, RollingCdt, RollingEpsd>;
+using RollingModels = ModelList<RollingConstantTorque, RollingCdt, RollingEpsd, RollingEpsd2>;
 using CohesionModels = ModelList<NoCohesion, LinearCohesion>;
 
 }  // namespace repose::contact

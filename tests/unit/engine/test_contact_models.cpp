@@ -7,6 +7,7 @@
 
 #include "contact/contact_law.hpp"
 #include "contact/rolling_epsd.hpp"
+#include "contact/rolling_epsd2.hpp"
 #include "repose/error.hpp"
 #include "repose/run_file.hpp"
 #include "repose/solver.hpp"
@@ -61,7 +62,7 @@ TEST_CASE("every kind lists its default first, each name once, with its history 
   const auto& rolling = contact_models(ContactKind::kRolling);
   std::vector<std::string> names;
   for (const auto& m : rolling) names.push_back(m.name);
-  CHECK(names == std::vector<std::string>{"constant_torque", "cdt", "epsd"});
+  CHECK(names == std::vector<std::string>{"constant_torque", "cdt", "epsd", "epsd2"});
   CHECK(rolling[2].history_slots == 1);
   CHECK(rolling[0].history_slots == 0);
   // The history holds the tangential spring and the largest rolling model's spring: no more.
@@ -111,6 +112,51 @@ TEST_CASE("the run file's contact block selects models by name or with their par
   }
 }
 
+TEST_CASE("epsd2 loads at k_t R*^2 per radian with no dashpot, caps at mu_r R* Fn, unloads "
+          "elastically",
+          "[engine][contact][rolling]") {
+  const double r = 0.004, m = 1e-4, dt = 1e-6, w = 2.0, kt = 3e4, mu_r = 0.05, fn = 1.0;
+  const double kr = kt * r * r;
+  const double cap = mu_r * r * fn;
+  const auto c = rolling_contact(w, r, m, dt);
+  Vec3 spring = Vec3::Zero();
+  contact::ContactOutput out;
+  // Elastic: after n steps the torque is -k_r w dt n exactly, with nothing velocity-dependent.
+  const int n_elastic = static_cast<int>(0.5 * cap / (kr * w * dt));
+  REQUIRE(n_elastic > 10);
+  for (int k = 0; k < n_elastic; ++k) {
+    out = {};
+    contact::RollingEpsd2::evaluate(c, mu_r, fn, kt, spring, out);
+  }
+  CHECK(out.torque_i.y() == Approx(-kr * w * dt * n_elastic).epsilon(1e-12));
+  CHECK(out.torque_j.y() == Approx(kr * w * dt * n_elastic).epsilon(1e-12));
+  CHECK(out.torque_i.x() == 0.0);
+  CHECK(out.torque_i.z() == 0.0);
+  // Mobilised: held at the cap however long the rolling goes on.
+  for (int k = 0; k < 4 * n_elastic; ++k) {
+    out = {};
+    contact::RollingEpsd2::evaluate(c, mu_r, fn, kt, spring, out);
+  }
+  CHECK(out.torque_i.norm() == Approx(cap).epsilon(1e-12));
+  // Reversed rolling unloads along the elastic line: k_r per radian from the cap.
+  const auto back = rolling_contact(-w, r, m, dt);
+  const int n_back = 7;
+  for (int k = 0; k < n_back; ++k) {
+    out = {};
+    contact::RollingEpsd2::evaluate(back, mu_r, fn, kt, spring, out);
+  }
+  CHECK(out.torque_i.y() == Approx(-cap + kr * w * dt * n_back).epsilon(1e-12));
+  // The spring turns with the pair: a normal tilted about x keeps the spring's length and takes
+  // it into the new tangent plane.
+  auto tilted = rolling_contact(0.0, r, m, dt);
+  tilted.normal = Vec3(0, std::sin(0.1), std::cos(0.1));
+  const double before = spring.norm();
+  out = {};
+  contact::RollingEpsd2::evaluate(tilted, mu_r, fn, kt, spring, out);
+  CHECK(spring.norm() == Approx(before).epsilon(1e-12));
+  CHECK(std::abs(spring.dot(tilted.normal)) < 1e-12 * before);
+}
+
 TEST_CASE("epsd's damping ratio is its dashpot: 2 eta sqrt(I_r k_r) on the rolling rate",
           "[engine][contact][rolling]") {
   const double r = 0.004, m = 1e-4, dt = 1e-6, w = 2.0, kn = 5e4, mu_r = 0.05, fn = 0.01;
@@ -126,4 +172,28 @@ TEST_CASE("epsd's damping ratio is its dashpot: 2 eta sqrt(I_r k_r) on the rolli
     INFO("eta " << eta);
     CHECK(out.torque_i.y() == Approx(-kr * w * dt - 2 * eta * std::sqrt(ir * kr) * w));
   }
+}
+
+TEST_CASE("epsd2 decelerates a rolling sphere at 5/7 mu_r g and stops it", "[engine][contact]") {
+  const double kR = 0.005, mu_r = 0.05, v0 = 0.5, g = 9.81;
+  auto spec = test::sphere_scene(kR, 0.5, 0.5, mu_r, 1e8, 0.05);
+  spec.gravity = Vec3(0, 0, -g);
+  spec.contact[ContactKind::kRolling] = default_selection(ContactKind::kRolling, "epsd2");
+  spec.walls.push_back(test::plane_wall("floor", Vec3::Zero(), Vec3(0, 0, 1)));
+  const double mass = spec.templates[0].mass;
+  const double z =
+      kR - std::pow(3 * mass * g / (4 * test::e_star_same(0.3, 1e8) * std::sqrt(kR)), 2.0 / 3.0);
+  Solver s(spec);
+  s.add_clump({0, Vec3(0, 0, z), Quat::Identity(), Vec3(v0, 0, 0), Vec3(0, v0 / kR, 0)});
+  const double decel = 5.0 / 7.0 * mu_r * g, t_stop = v0 / decel;
+  std::vector<double> ts, vs;
+  while (s.time() < 0.8 * t_stop) {
+    s.step();
+    if (s.time() < 0.1 * t_stop) continue;
+    ts.push_back(s.time());
+    vs.push_back(s.velocity(0).x());
+  }
+  CHECK(test::least_squares_slope(ts, vs) == Approx(-decel).epsilon(0.02));
+  while (s.time() < 1.5 * t_stop) s.step();
+  CHECK(std::abs(s.velocity(0).x()) < 1e-3);
 }

@@ -144,6 +144,7 @@ TEST_CASE("effects: each changes exactly its own fields", "[scenario][effects]")
       {"rolling_model_cdt", 1.0, [](json& j) { j["contact"]["rolling"] = "cdt"; }},
       {"rolling_model_epsd", 1.0,
        [](json& j) { j["contact"]["rolling"] = {{"model", "epsd"}, {"damping_ratio", 0.3}}; }},
+      {"rolling_model_epsd2", 1.0, [](json& j) { j["contact"]["rolling"] = "epsd2"; }},
       {"stiffness_scale", -1.0,
        [](json& j) {
          j["time"]["stiffness_scale"] =
