@@ -18,16 +18,13 @@ find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(GSL REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
-# SHA-256 for `repose audit` (libssl-dev's EVP): a vetted digest, not a hand-written one.
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 # The command line (libcli11-dev): a maintained parser gives --opt=value, options in any order and
 # generated help, which a hand-written one would have to grow one case at a time.
 find_package(CLI11 2 REQUIRED CONFIG)
 
-# Sources are globbed so that adding a contact sub-model or an analysis step is adding a file.
-file(GLOB_RECURSE REPOSE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/engine/src/*.cpp)
-
-# What else a run's numbers depend on besides the sources: part of engine_simulation_hash().
+# What else a run's numbers depend on besides the sources: part of the simulation and
+# measurement digests (engine/CMakeLists.txt).
 string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type)
 set(toolchain "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\n"
     "build ${CMAKE_BUILD_TYPE}: ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type}}\n"
@@ -43,38 +40,7 @@ file(WRITE ${PROJECT_BINARY_DIR}/generated/toolchain.txt.new "${toolchain}")
 file(COPY_FILE ${PROJECT_BINARY_DIR}/generated/toolchain.txt.new
      ${PROJECT_BINARY_DIR}/generated/toolchain.txt ONLY_IF_DIFFERENT)
 
-set(SOURCE_IDENTITY_CPP ${PROJECT_BINARY_DIR}/generated/source_identity.cpp)
-add_custom_target(repose_source_identity
-  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${SOURCE_IDENTITY_CPP}
-          -DTOOLCHAIN=${PROJECT_BINARY_DIR}/generated/toolchain.txt
-          -P ${PROJECT_SOURCE_DIR}/cmake/source_identity.cmake
-  BYPRODUCTS ${SOURCE_IDENTITY_CPP}
-  COMMENT "Hashing the engine sources")
-
-add_library(repose_core STATIC ${REPOSE_SOURCES} ${SOURCE_IDENTITY_CPP})
-add_dependencies(repose_core repose_source_identity)
-target_include_directories(repose_core
-  PUBLIC ${PROJECT_SOURCE_DIR}/engine/include
-  PRIVATE ${PROJECT_SOURCE_DIR}/engine/src ${HDF5_INCLUDE_DIRS})
-target_compile_definitions(repose_core PUBLIC REPOSE_VERSION="${PROJECT_VERSION}"
-  PRIVATE ${HDF5_DEFINITIONS} REPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(repose_core
-  PUBLIC Eigen3::Eigen fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
-         GSL::gsl ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
-target_link_libraries(repose_core PRIVATE OpenSSL::Crypto)
-target_compile_options(repose_core PRIVATE -Wall -Wextra)
-# GCC 12 reports false positives inside Eigen's AVX code paths in every file that uses Eigen.
-target_compile_options(repose_core PUBLIC -Wno-maybe-uninitialized)
-if(REPOSE_NATIVE)
-  target_compile_options(repose_core PUBLIC -march=native)
-endif()
-
-file(GLOB REPOSE_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/engine/app/*.cpp)
-add_executable(repose ${REPOSE_APP_SOURCES})
-target_link_libraries(repose PRIVATE repose_core CLI11::CLI11)
-target_include_directories(repose PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
-# repose experiments forwards to scripts/experiments.py of this checkout.
-target_compile_definitions(repose PRIVATE REPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_subdirectory(engine)
 
 if(REPOSE_TESTS)
   find_package(Catch2 2 REQUIRED)
@@ -82,10 +48,10 @@ if(REPOSE_TESTS)
   include(Catch)
   file(GLOB_RECURSE REPOSE_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/unit/*.cpp)
   add_executable(repose_tests ${REPOSE_TEST_SOURCES})
-  target_link_libraries(repose_tests PRIVATE repose_core Catch2::Catch2)
-  target_include_directories(repose_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src
-                                                 ${PROJECT_SOURCE_DIR}/tests/unit
-                                                 ${HDF5_INCLUDE_DIRS})
+  target_link_libraries(repose_tests PRIVATE repose_setup repose_measure repose_calib
+                                             repose_audit repose_dem repose_common Catch2::Catch2)
+  target_include_directories(repose_tests PRIVATE ${REPOSE_PRIVATE_INCLUDES}
+                                                 ${PROJECT_SOURCE_DIR}/tests/unit)
   target_compile_definitions(repose_tests PRIVATE
     REPOSE_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
     REPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,92 +1,45 @@
-# Run at build time (cmake -DSRC=<source dir> -DOUT=<generated .cpp> -DTOOLCHAIN=<file> -P ...).
-# Writes two SHA-256 digests into a source file, touching it only when they change:
+# Run at build time (cmake -DSRC=<source dir> -DOUT=<generated .cpp> -DTOOLCHAIN=<file>
+# -DLISTS=<folder> -P ...). Writes three SHA-256 digests into a source file, touching it only when
+# they change:
 #
 # engine_source_hash(): every engine source (engine/, CMakeLists.txt, cmake/). The binary then
 #   depends on the engine's code alone, not on the commit: a commit that changes only docs, data
 #   or the workflow rebuilds an identical binary, so the workflow re-runs nothing.
 #
-# engine_measurement_hash(): what a measurement can depend on: the same sources less the
-#   analysis-only ones (ANALYSIS_ONLY below: the surface fit, the root solver, the discrepancy
-#   analysis and their commands), plus the toolchain (compiler, flags, the CPU that -march=native
-#   resolved to, the numeric libraries). The workflow's measure jobs track this one.
-#
-# engine_simulation_hash(): what a run's result can depend on: the measurement's set less the
-#   measurement-only sources (MEASURE_ONLY: the measurement's .cpp files, except the config
-#   parser that a container file's validation shares, and its command; the headers stay, since
-#   container.hpp reaches some of them). The workflow's prepare and simulate jobs track this one,
-#   so a change to the fit, the loop's statistics or the slice method re-runs what depends on it
-#   and not hours of simulations. Both sets are checked: a simulation source that includes an
-#   analysis-only header, or a measurement header other than measure_config.hpp, stops the
-#   build, since the hash would otherwise miss code the runs execute.
-set(ANALYSIS_ONLY
-    "^engine/src/analysis/"
-    "^engine/include/repose/analysis/"
-    "^engine/src/discrepancy/"
-    "^engine/include/repose/discrepancy/"
-    "^engine/app/cmd_(discrepancy|fit|solve)\\.cpp$")
-set(ANALYSIS_INCLUDE "#[ \t]*include[ \t]*[\"<](repose/)?(\\.\\./)?(analysis|discrepancy)/")
-set(MEASURE_ONLY "^engine/src/measure/" "^engine/app/cmd_measure\\.cpp$")
-set(MEASURE_SHARED "^engine/src/measure/measure_config\\.cpp$")
-set(MEASURE_INCLUDE "#[ \t]*include[ \t]*[\"<](repose/)?(\\.\\./)?measure/[a-z_]+\\.hpp")
-
+# engine_simulation_hash(), engine_measurement_hash(): the files listed in LISTS/simulation.txt and
+#   LISTS/measurement.txt, which engine/CMakeLists.txt writes from the engine's parts (a part's
+#   files and those of every part it links, the commands that drive them, the build definition),
+#   plus the toolchain (compiler, flags, the CPU -march=native resolved to, the numeric
+#   libraries). The prepare and simulate jobs track the first, the measure jobs the second, so a
+#   change to the calibration statistics re-runs neither and a change to the slice method no
+#   simulation. What a part may include is what it links (repose_part), so no code a run
+#   executes can sit outside its list.
 file(GLOB_RECURSE files RELATIVE ${SRC} ${SRC}/engine/* ${SRC}/cmake/*)
 list(APPEND files CMakeLists.txt)
 list(SORT files)
 set(all "")
-set(measurement "")
-set(simulation "")
 foreach(f IN LISTS files)
   file(SHA256 ${SRC}/${f} h)
   string(APPEND all "${f} ${h}\n")
-  set(analysis_only FALSE)
-  foreach(pattern IN LISTS ANALYSIS_ONLY)
-    if(f MATCHES "${pattern}")
-      set(analysis_only TRUE)
-    endif()
-  endforeach()
-  if(analysis_only)
-    continue()
-  endif()
-  string(APPEND measurement "${f} ${h}\n")
-  if(f MATCHES "\\.(c|h)pp$")
-    file(STRINGS ${SRC}/${f} hits REGEX "${ANALYSIS_INCLUDE}")
-    if(hits)
-      message(FATAL_ERROR "${f}: includes an analysis-only header (${hits}); a simulation "
-                          "or measurement source may not, or the hashes would miss code that "
-                          "runs and measurements execute. Move the shared code out of analysis/ "
-                          "or discrepancy/, or narrow ANALYSIS_ONLY in "
-                          "cmake/source_identity.cmake.")
-    endif()
-  endif()
-  set(measure_only FALSE)
-  foreach(pattern IN LISTS MEASURE_ONLY)
-    if(f MATCHES "${pattern}" AND NOT f MATCHES "${MEASURE_SHARED}")
-      set(measure_only TRUE)
-    endif()
-  endforeach()
-  if(measure_only)
-    continue()
-  endif()
-  string(APPEND simulation "${f} ${h}\n")
-  if(f MATCHES "\\.(c|h)pp$" AND NOT f MATCHES "^engine/(src|include/repose)/measure/")
-    file(STRINGS ${SRC}/${f} hits REGEX "${MEASURE_INCLUDE}")
-    list(FILTER hits EXCLUDE REGEX "measure/measure_config\\.hpp")
-    if(hits)
-      message(FATAL_ERROR "${f}: includes a measurement header (${hits}); a simulation source "
-                          "may include only measure/measure_config.hpp, or "
-                          "engine_simulation_hash() would miss code that runs execute. Share "
-                          "the code through measure_config, or narrow MEASURE_ONLY in "
-                          "cmake/source_identity.cmake.")
-    endif()
-  endif()
 endforeach()
+string(SHA256 source_digest "${all}")
+
 file(READ ${TOOLCHAIN} toolchain)
-string(APPEND measurement "toolchain\n${toolchain}")
-string(APPEND simulation "toolchain\n${toolchain}")
-string(SHA256 digest "${all}")
-string(SHA256 measurement_digest "${measurement}")
-string(SHA256 simulation_digest "${simulation}")
-set(content "// generated by cmake/source_identity.cmake\nnamespace repose {\nconst char* engine_source_hash() { return \"${digest}\"; }\nconst char* engine_measurement_hash() { return \"${measurement_digest}\"; }\nconst char* engine_simulation_hash() { return \"${simulation_digest}\"; }\n}  // namespace repose\n")
+foreach(name simulation measurement)
+  file(STRINGS ${LISTS}/${name}.txt listed)
+  set(text "")
+  foreach(f IN LISTS listed)
+    if(NOT EXISTS ${SRC}/${f})
+      message(FATAL_ERROR "${LISTS}/${name}.txt names ${f}, which does not exist: re-run cmake")
+    endif()
+    file(SHA256 ${SRC}/${f} h)
+    string(APPEND text "${f} ${h}\n")
+  endforeach()
+  string(APPEND text "toolchain\n${toolchain}")
+  string(SHA256 ${name}_digest "${text}")
+endforeach()
+
+set(content "// generated by cmake/source_identity.cmake\nnamespace repose {\nconst char* engine_source_hash() { return \"${source_digest}\"; }\nconst char* engine_measurement_hash() { return \"${measurement_digest}\"; }\nconst char* engine_simulation_hash() { return \"${simulation_digest}\"; }\n}  // namespace repose\n")
 if(EXISTS ${OUT})
   file(READ ${OUT} old)
 else()

@@ -91,7 +91,7 @@ loop:
     - {effect: stiffness_scale, step: 1}           # G x 10: a numerical effect, not a cause
 
 figures:
-  bottom_wall: floor   # the bottom plate, as repose prepare names it (engine/src/scenario)
+  bottom_wall: floor   # the bottom plate, as repose prepare names it (engine/setup/src/scenario)
   fixed_static_friction: 0.3     # the paper's Figs 14 and 17
   fixed_rolling_friction: 0.05   # the paper's Figs 13 and 16
   profile_run: ""

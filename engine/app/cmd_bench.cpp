@@ -14,8 +14,8 @@
 #include "insertion/inserter.hpp"
 #include "repose/error.hpp"
 #include "repose/input_limits.hpp"
-#include "repose/run_file.hpp"
-#include "repose/solver.hpp"
+#include "repose/io/run_file.hpp"
+#include "repose/solver/solver.hpp"
 
 namespace {
 

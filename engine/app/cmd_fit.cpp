@@ -12,7 +12,7 @@
 #include "repose/analysis/csv_table.hpp"
 #include "repose/analysis/fit_json.hpp"
 #include "repose/analysis/quadratic_surface.hpp"
-#include "repose/atomic_file.hpp"
+#include "repose/io/atomic_file.hpp"
 #include "repose/error.hpp"
 #include "repose/version.hpp"
 

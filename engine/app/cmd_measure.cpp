@@ -3,7 +3,7 @@
 
 #include "command.hpp"
 #include "command_line.hpp"
-#include "repose/atomic_file.hpp"
+#include "repose/io/atomic_file.hpp"
 #include "repose/error.hpp"
 #include "repose/measure/measurement.hpp"
 

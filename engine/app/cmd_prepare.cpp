@@ -8,7 +8,7 @@
 
 #include "command.hpp"
 #include "command_line.hpp"
-#include "repose/atomic_file.hpp"
+#include "repose/io/atomic_file.hpp"
 #include "repose/error.hpp"
 #include "repose/scenario/effects.hpp"
 #include "repose/scenario/prepare.hpp"

@@ -10,8 +10,8 @@
 
 #include "command.hpp"
 #include "command_line.hpp"
-#include "io/json_file.hpp"
-#include "repose/atomic_file.hpp"
+#include "repose/io/json_file.hpp"
+#include "repose/io/atomic_file.hpp"
 #include "repose/error.hpp"
 #include "repose/shapes/builder.hpp"
 
@@ -29,7 +29,7 @@ using repose::InputError;
 
 using repose::app::parse_number;
 
-void print_fit(const repose::shapes::ClumpTemplate& t) {
+void print_fit(const repose::shapes::TemplateDefinition& t) {
   const auto& b = t.provenance["build"];
   const auto& f = b["fit"];
   fmt::print("{}: {} spheres (asked {})\n", t.name, b["spheres_used"].get<int>(),
@@ -121,7 +121,7 @@ int run_shapes(const std::vector<std::string>& args) {
   } else if (rq.name.empty()) {
     rq.name = std::filesystem::path(rq.stl).stem().string();
   }
-  const ClumpTemplate t = build_template(rq);
+  const TemplateDefinition t = build_template(rq);
   print_fit(t);
   repose::write_text_atomically(out, to_json(t).dump(1) + "\n");
   return 0;

@@ -10,8 +10,8 @@
 #include "command_line.hpp"
 #include "repose/error.hpp"
 #include "repose/input_limits.hpp"
-#include "repose/run.hpp"
-#include "repose/run_file.hpp"
+#include "repose/run/run.hpp"
+#include "repose/io/run_file.hpp"
 
 namespace {
 

@@ -16,7 +16,7 @@
 #include "repose/analysis/fit_json.hpp"
 #include "repose/analysis/measured_target.hpp"
 #include "repose/analysis/root_solver.hpp"
-#include "repose/atomic_file.hpp"
+#include "repose/io/atomic_file.hpp"
 #include "repose/error.hpp"
 #include "repose/version.hpp"
 

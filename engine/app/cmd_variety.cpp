@@ -11,8 +11,8 @@
 
 #include "command.hpp"
 #include "command_line.hpp"
-#include "io/json_file.hpp"
-#include "repose/atomic_file.hpp"
+#include "repose/io/json_file.hpp"
+#include "repose/io/atomic_file.hpp"
 #include "repose/audit/audit.hpp"
 #include "repose/error.hpp"
 #include "repose/variety/variety.hpp"

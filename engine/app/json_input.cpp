@@ -4,7 +4,7 @@
 
 #include <fmt/core.h>
 
-#include "io/json_file.hpp"
+#include "repose/io/json_file.hpp"
 #include "repose/error.hpp"
 
 namespace repose::app {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "repose/mass_properties.hpp"
+#include "repose/clump/mass_properties.hpp"
 
 using namespace repose;
 using Catch::Matchers::WithinRel;

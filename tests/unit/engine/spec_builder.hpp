@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-#include "repose/simulation_spec.hpp"
+#include "repose/run/simulation_spec.hpp"
 
 namespace repose::test {
 

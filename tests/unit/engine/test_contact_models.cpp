@@ -9,8 +9,8 @@
 #include "contact/rolling_epsd.hpp"
 #include "contact/rolling_epsd2.hpp"
 #include "repose/error.hpp"
-#include "repose/run_file.hpp"
-#include "repose/solver.hpp"
+#include "repose/io/run_file.hpp"
+#include "repose/solver/solver.hpp"
 #include "spec_builder.hpp"
 
 using namespace repose;

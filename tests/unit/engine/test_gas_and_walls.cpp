@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "repose/solver.hpp"
+#include "repose/solver/solver.hpp"
 #include "spec_builder.hpp"
 
 using namespace repose;

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "repose/solver.hpp"
+#include "repose/solver/solver.hpp"
 #include "spec_builder.hpp"
 
 using namespace repose;

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "repose/error.hpp"
-#include "repose/run_file.hpp"
+#include "repose/io/run_file.hpp"
 #include "support/scratch_path.hpp"
 
 using namespace repose;

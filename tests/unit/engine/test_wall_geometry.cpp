@@ -1,7 +1,7 @@
 // Closest points of finite walls, including their edges and rims, computed by hand.
 #include <catch2/catch.hpp>
 
-#include "repose/wall.hpp"
+#include "repose/walls/wall.hpp"
 
 using namespace repose;
 

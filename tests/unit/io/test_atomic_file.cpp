@@ -7,7 +7,7 @@
 
 #include <unistd.h>
 
-#include "repose/atomic_file.hpp"
+#include "repose/io/atomic_file.hpp"
 #include "support/scratch_path.hpp"
 
 namespace fs = std::filesystem;

@@ -9,7 +9,7 @@
 #include <optional>
 #include <regex>
 
-#include "repose/run_file.hpp"
+#include "repose/io/run_file.hpp"
 #include "repose/scenario/effects.hpp"
 #include "repose/scenario/prepare.hpp"
 #include "scenario_cli.hpp"

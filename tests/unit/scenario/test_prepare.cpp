@@ -3,7 +3,7 @@
 
 #include <functional>
 
-#include "repose/run_file.hpp"
+#include "repose/io/run_file.hpp"
 #include "repose/scenario/container.hpp"
 #include "scenario_cli.hpp"
 

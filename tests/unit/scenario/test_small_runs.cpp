@@ -6,8 +6,8 @@
 #include <spdlog/spdlog.h>
 
 #include "repose/measure/measurement.hpp"
-#include "repose/run.hpp"
-#include "repose/run_file.hpp"
+#include "repose/run/run.hpp"
+#include "repose/io/run_file.hpp"
 #include "repose/scenario/container.hpp"
 #include "scenario_cli.hpp"
 
