@@ -68,7 +68,8 @@ TEST_CASE("an unknown command is refused on stderr with the closest one suggeste
 TEST_CASE("usage errors go to stderr with exit 2; help to stdout with exit 0", "[cli]") {
   cli::Workdir w("cli_usage");
   for (const char* cmd : {"simulate", "bench", "prepare", "measure", "fit", "solve", "discrepancy",
-                          "shapes", "audit", "effects", "variety check", "variety new"}) {
+                          "shapes", "audit", "effects", "contact-models", "variety check",
+                          "variety new"}) {
     INFO(cmd);
     const auto help = w.repose(std::string(cmd) + " --help");
     CHECK(help.exit_code == 0);

@@ -12,6 +12,7 @@
 #include "repose/io/run_file.hpp"
 #include "repose/solver/solver.hpp"
 #include "spec_builder.hpp"
+#include "support/cli_workdir.hpp"
 
 using namespace repose;
 using nlohmann::json;
@@ -196,4 +197,28 @@ TEST_CASE("epsd2 decelerates a rolling sphere at 5/7 mu_r g and stops it", "[eng
   CHECK(test::least_squares_slope(ts, vs) == Approx(-decel).epsilon(0.02));
   while (s.time() < 1.5 * t_stop) s.step();
   CHECK(std::abs(s.velocity(0).x()) < 1e-3);
+}
+
+TEST_CASE("repose contact-models lists every registered model with its parameters",
+          "[engine][contact][cli]") {
+  const cli::Workdir w("contact_models");
+  const auto text = w.repose("contact-models");
+  REQUIRE(text.exit_code == 0);
+  const auto listed = w.repose("contact-models --json");
+  REQUIRE(listed.exit_code == 0);
+  const json j = json::parse(listed.out);
+  for (const ContactKind kind : kContactKinds) {
+    const auto& models = contact_models(kind);
+    REQUIRE(j.at(to_string(kind)).size() == models.size());
+    for (size_t k = 0; k < models.size(); ++k) {
+      const json& m = j[to_string(kind)][k];
+      CHECK(m["name"] == models[k].name);
+      CHECK(m["default"] == (k == 0));
+      CHECK(m["parameters"].size() == models[k].parameters.size());
+      CHECK(text.out.find("  " + models[k].name + " ") != std::string::npos);
+    }
+  }
+  CHECK(j["rolling"][2]["parameters"][0]["name"] == "damping_ratio");
+  CHECK(j["rolling"][2]["parameters"][0]["default"] == 0.3);
+  CHECK(j["cohesion"][1]["pair_properties"] == json::array({"cohesion_energy_density"}));
 }

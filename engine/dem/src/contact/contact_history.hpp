@@ -1,6 +1,7 @@
 // A contact's memory from step to step, laid out from what the registered models declare.
 #pragma once
 #include <array>
+#include <utility>
 
 #include "contact/registry.hpp"
 
@@ -15,11 +16,16 @@ inline constexpr int kRollingSlot = kTangentialSlot + TangentialModels::history_
 inline constexpr int kCohesionSlot = kRollingSlot + RollingModels::history_slots;
 inline constexpr int kHistorySlots = kCohesionSlot + CohesionModels::history_slots;
 
-// Per-contact memory carried from step to step, zero for a new contact.
+// Per-contact memory carried from step to step, zero for a new contact. The zeros are one
+// initializer rather than a loop in a constructor, so that the neighbour build, which makes and
+// copies one per pair, compiles them to plain stores.
 struct ContactHistory {
-  std::array<Vec3, kHistorySlots> slot;
-  ContactHistory() {
-    for (auto& v : slot) v.setZero();
+  std::array<Vec3, kHistorySlots> slot = zeros(std::make_index_sequence<kHistorySlots>());
+
+ private:
+  template <size_t... I>
+  static std::array<Vec3, sizeof...(I)> zeros(std::index_sequence<I...>) {
+    return {((void)I, Vec3(0, 0, 0))...};
   }
 };
 
