@@ -1,3 +1,5 @@
+// The engine's identity at run time: the checkout's commit (the source digests are generated at
+// build time, cmake/source_identity.cmake).
 #include <cstdio>
 #include <string>
 
