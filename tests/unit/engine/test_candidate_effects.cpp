@@ -80,24 +80,12 @@ TEST_CASE("cohesion: a pull below the largest attraction holds, above it detache
 TEST_CASE("EPSD rolling resistance decelerates a rolling sphere at 5/7 mu_r g and stops it",
           "[engine][effects]") {
   const double mu_r = 0.05, v0 = 0.5, g = 9.81;
-  auto spec = test::sphere_scene(kR, 0.5, 0.5, mu_r, 1e8, 0.05);
-  spec.gravity = Vec3(0, 0, -g);
-  spec.contact[ContactKind::kRolling] = default_selection(ContactKind::kRolling, "epsd");
-  spec.walls.push_back(test::plane_wall("floor", Vec3::Zero(), Vec3(0, 0, 1)));
-  const double m = spec.templates[0].mass;
-  const double z =
-      kR - std::pow(3 * m * g / (4 * test::e_star_same(0.3, 1e8) * std::sqrt(kR)), 2.0 / 3.0);
+  const auto spec = test::floor_scene(kR, 0.5, 0.5, mu_r, g, "epsd");
   Solver s(spec);
-  s.add_clump({0, Vec3(0, 0, z), Quat::Identity(), Vec3(v0, 0, 0), Vec3(0, v0 / kR, 0)});
+  s.add_clump({0, Vec3(0, 0, test::resting_height(spec, kR, g)), Quat::Identity(), Vec3(v0, 0, 0),
+               Vec3(0, v0 / kR, 0)});
   const double decel = 5.0 / 7.0 * mu_r * g, t_stop = v0 / decel;
-  std::vector<double> ts, vs;
-  while (s.time() < 0.8 * t_stop) {
-    s.step();
-    if (s.time() < 0.1 * t_stop) continue;
-    ts.push_back(s.time());
-    vs.push_back(s.velocity(0).x());
-  }
-  CHECK(test::least_squares_slope(ts, vs) == Approx(-decel).epsilon(0.02));
+  CHECK(test::x_velocity_slope(s, 0.1 * t_stop, 0.8 * t_stop) == Approx(-decel).epsilon(0.02));
   double v_min = 1;
   while (s.time() < 1.5 * t_stop) {
     s.step();

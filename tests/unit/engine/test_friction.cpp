@@ -12,18 +12,11 @@ namespace {
 constexpr double kR = 0.005, kG = 9.81;
 
 SimulationSpec floor_scene(double mu_s, double mu_r, const std::string& rolling) {
-  auto spec = test::sphere_scene(kR, 0.5, mu_s, mu_r, 1e8, 0.05);
-  spec.gravity = Vec3(0, 0, -kG);
-  spec.contact[ContactKind::kRolling] = default_selection(ContactKind::kRolling, rolling);
-  spec.walls.push_back(test::plane_wall("floor", Vec3::Zero(), Vec3(0, 0, 1)));
-  return spec;
+  return test::floor_scene(kR, 0.5, mu_s, mu_r, kG, rolling);
 }
 
-// Height at which the sphere rests on the floor under its weight (Hertz).
 double resting_height(const SimulationSpec& spec) {
-  const double m = spec.templates[0].mass;
-  const double es = test::e_star_same(0.3, 1e8);
-  return kR - std::pow(3 * m * kG / (4 * es * std::sqrt(kR)), 2.0 / 3.0);
+  return test::resting_height(spec, kR, kG);
 }
 
 }  // namespace
