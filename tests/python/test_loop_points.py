@@ -1,12 +1,10 @@
 """The closing-the-loop stage's runs (workflow/scripts/loop_points.py): the sensitivity runs at
 the root and the verification seeds they are paired with, the runs after a recalibration round
-and their fresh seeds, the synthetic cases' runs, the round read back from an "after" run id,
+and their ids and fresh seeds, fixed by the config alone, the synthetic cases' runs,
 and a design table read back with numbers as numbers."""
 import csv
 import hashlib
 import re
-
-import pytest
 
 import design_points as dp
 import loop_points as lp
@@ -110,17 +108,22 @@ def test_after_runs_sit_at_the_rounds_point_with_its_effect():
         assert (p["stage"], p["static_friction"], p["rolling_friction"], p["effects"]) == \
             ("after", 0.25, 0.04, "size_std=0.12")
         assert (p["root_group"], p["parameter"], p["delta"]) == (2, "", "")
-    assert points[0]["run_id"] == f"acrylic_box-after2-{tag(0.25, 0.04, 'size_std=0.12')}-1"
-    assert points[-1]["run_id"] == f"aluminium_cylinder-after2-{tag(0.25, 0.04, 'size_std=0.12')}-3"
-    # Another strength of the effect at the same mu_s, mu_r is another run.
-    other = lp.after_points("v", dict(AFTER, effects="size_std=0.13"), CONTAINERS, 3, 2)
-    assert not {p["run_id"] for p in other} & {p["run_id"] for p in points}
+
+
+def test_after_run_ids_are_fixed_by_the_config_alone():
+    points = lp.after_points("v", AFTER, CONTAINERS, 3, 2)
+    assert [p["run_id"] for p in points] == lp.after_run_ids(CONTAINERS, 3, 2) == \
+        [f"{c}-after2-{k}" for c in CONTAINERS for k in (1, 2, 3)]
+    # Another point of the same round is the same runs: its table, not its ids, holds the point.
+    other = lp.after_points("v", dict(AFTER, x1=0.3, effects="size_std=0.13"), CONTAINERS, 3, 2)
+    assert [(p["run_id"], p["seed"]) for p in other] == [(p["run_id"], p["seed"]) for p in points]
+    assert [p["static_friction"] for p in other] == [0.3] * 6
 
 
 def test_after_runs_have_fresh_seeds_of_their_own_round():
     points = lp.after_points("v", AFTER, CONTAINERS, 3, 2)
     for p in points:
-        assert p["seed"] == digest_seed(f"v|{p['container']}|after2|0.250000|0.040000|"
+        assert p["seed"] == digest_seed(f"v|{p['container']}|after2|0.000000|0.000000|"
                                         f"{p['replicate']}")
     seeds = {p["seed"] for p in points}
     assert len(seeds) == len(points)
@@ -130,22 +133,17 @@ def test_after_runs_have_fresh_seeds_of_their_own_round():
     assert not seeds & {p["seed"] for p in lp.after_points("v", AFTER, CONTAINERS, 3, 3)}
 
 
-def test_after_round_reads_the_round_of_an_after_run_id():
-    points = lp.after_points("v", AFTER, CONTAINERS, 2, 12)
-    assert {lp.after_round(p["run_id"]) for p in points} == {12}
-    assert lp.after_round("acrylic_box-after3-0a1b2c3d-2") == 3
-    assert lp.after_round("acrylic_box-after3-12345678-10") == 3  # a tag of decimal digits
-    assert lp.after_round("aluminium_cylinder-after1-4") == 1  # made before ids had tags
-
-
-@pytest.mark.parametrize("run_id", ["acrylic_box-s0.100-r0.010-1",
-                                    "acrylic_box-root2-583064e9-1",
-                                    "acrylic_box-root2-size_std-583064e9-1",
-                                    "acrylic_box-after-583064e9-1",
-                                    "acrylic_box-after2-583064e9"])
-def test_after_round_refuses_ids_that_are_not_after_runs(run_id):
-    with pytest.raises(ValueError, match=re.escape(f"'{run_id}' is not an after-run id")):
-        lp.after_round(run_id)
+def test_after_runs_list_every_run_the_rounds_allow_with_its_round_and_seed():
+    runs = lp.after_runs("v", CONTAINERS, 2, 3)
+    assert list(runs) == [i for k in (1, 2, 3) for i in lp.after_run_ids(CONTAINERS, 2, k)]
+    assert runs["aluminium_cylinder-after3-2"] == (
+        "aluminium_cylinder", 3, 2, lp.after_seed("v", "aluminium_cylinder", 3, 2))
+    for k in (1, 2, 3):  # each round's seeds are those its table is written with
+        table = lp.after_points("v", AFTER, CONTAINERS, 2, k)
+        assert [runs[p["run_id"]] for p in table] == \
+            [(p["container"], k, p["replicate"], p["seed"]) for p in table]
+    # A replicate or a round the config does not allow is no after-run.
+    assert "acrylic_box-after1-3" not in runs and "acrylic_box-after4-1" not in runs
 
 
 CASE = {"name": "hidden-size", "effect": "size_std", "theta": "0.1", "static_friction": "0.2",
@@ -194,4 +192,5 @@ def test_a_loop_table_reads_back_with_numbers_as_numbers(tmp_path):
         assert q["rolling_friction"] == p["rolling_friction"]
         assert type(q["replicate"]) is int and q["replicate"] == p["replicate"]
         assert type(q["seed"]) is int and q["seed"] == p["seed"]
-        assert tag(q["static_friction"], q["rolling_friction"], q["effects"]) in q["run_id"]
+        if q["stage"] == "loop":
+            assert tag(q["static_friction"], q["rolling_friction"], q["effects"]) in q["run_id"]

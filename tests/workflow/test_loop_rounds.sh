@@ -138,7 +138,7 @@ elif scenario == "unmeasured":
     check(s["rounds"][0]["kept"] is False and s["rounds"][0]["chi_square_of_runs"] is None
           and "held_out_rms_normalised_error" not in s["rounds"][0]
           and "held_out_rms_normalised_error" in s["rounds"][1]
-          and [u["run_id"] for u in nj.get("unmeasured", [])] == ["acrylic_box-after1-x-2"]
+          and [u["run_id"] for u in nj.get("unmeasured", [])] == ["acrylic_box-after1-2"]
           and "flat bed" in nj.get("why", ""),
           "loop rounds: a round whose runs left a measured observable unmeasured is not judged, "
           "and not kept", s["rounds"][0])
@@ -174,10 +174,10 @@ import json, os, sys
 loop = sys.argv[1]
 os.remove(f"{loop}/round2/discrepancy.json")
 json.dump({"round": 1, "unmeasured": [
-    {"run_id": "acrylic_box-after1-x-2", "container": "acrylic_box", "replicate": 2,
+    {"run_id": "acrylic_box-after1-2", "container": "acrylic_box", "replicate": 2,
      "field": "x+", "observables": ["angle"],
      "reason": "the fitted slope does not descend: indistinguishable from a flat bed"},
-    {"run_id": "acrylic_box-after1-x-3", "container": "acrylic_box", "replicate": 3,
+    {"run_id": "acrylic_box-after1-3", "container": "acrylic_box", "replicate": 3,
      "field": "x+", "observables": ["angle_x1"], "reason": "not in measured.csv"}]},
     open(f"{loop}/round1/unmeasured.json", "w"))
 with open(f"{loop}/sensitivity.csv", "w") as f:

@@ -1,16 +1,14 @@
 #!/usr/bin/env bash
 # A results folder resumed under a changed method, where round 1 of the loop is remade and so
-# moves rounds 2 and 3: their old runs must not be prepared. Snakemake 7.21 plans them from round
-# 2's old design.csv (its recalibrate checkpoint is not yet known to be out of date when round
-# 1's runs are planned), and before the fix it ran their prepare before remaking round 2 and
-# stopped: "Rule parameter depends on checkpoint but checkpoint output is not defined as input
-# file" (docs/workflow.md). Now a run of a loop stage waits for its checkpoint, its container
-# comes from its id, and a run the remade round no longer has is dropped unprepared.
+# moves rounds 2 and 3. An after-run's id is fixed by the config (<container>-after<k>-<replicate>)
+# and its point is read from its round's table, into its prepare job's params: the resume must
+# remake rounds 2 and 3 and prepare each of their runs at its round's new point, under the same
+# id, with Snakemake's own checkpoint handling alone (no job built from a round's old table may
+# prepare a run at the old point). Three rounds, because a round's runs are planned from the
+# table of the round before it, and round 3's from a table remade twice.
 # Made-up discrepancies (as in test_loop_rounds.sh, which runs no simulation) and real runs of
 # the smoke scale: three rounds of 2 runs a container, then again after round 1's step changes
-# and every run's prepare settings with it (stop.max_time). Three, because round 3's old runs
-# took a path of their own: Snakemake rebuilt round 3's runs.csv job from its cache, made from the
-# old table, once round 3 was remade (docs/workflow.md, "A stale round's runs").
+# and every run's prepare settings with it (stop.max_time).
 source "$(dirname "$0")/lib.sh"
 scratch_setup
 LOOP=$T/results/tiny/loop
@@ -56,8 +54,18 @@ run_loop() {  # extra config files appended
     --allowed-rules check_variety prepare simulate measure recalibrate round_runs loop_rounds loop_errors \
     --configfile config/smoke.yaml config/loop_smoke.yaml "$WORK/test.yaml" "$T/loop.yaml" "$@" 2>&1
 }
-after_ids() {  # the run ids of round $1's design
-  tail -n +2 "$LOOP/round$1/design.csv" | cut -d, -f1 | sort
+points_of() {  # round $1's runs: id, mu_s, mu_r, effects, from its design.csv, or with
+  # "prepared" as its runs' prepare jobs were given them (their run.json manifests' params)
+/usr/bin/python3 - "$LOOP/round$1/design.csv" "$T/results/tiny/after" "${2:-}" <<'PY'
+import csv, json, sys
+table, after, prepared = sys.argv[1], sys.argv[2], sys.argv[3] == "prepared"
+for r in csv.DictReader(open(table)):
+    if prepared:
+        p = json.load(open(f"{after}/{r['run_id']}/run.json.manifest.json"))["params"]
+        r = {"run_id": r["run_id"], "static_friction": repr(p["static_friction"]),
+             "rolling_friction": repr(p["rolling_friction"]), "effects": ";".join(p["effects"])}
+    print(r["run_id"], r["static_friction"], r["rolling_friction"], r["effects"])
+PY
 }
 made_up_inputs 0.02
 out=$(run_loop); rc=$?
@@ -65,31 +73,41 @@ if [ $rc -ne 0 ] || [ ! -s "$LOOP/summary.json" ]; then
   fail "loop stale round: three rounds run" "rc=$rc: $(grep -m3 -i 'error\|exception' <<<"$out" | tr '\n' ' ')"
   finish
 fi
-old2=$(after_ids 2)
-old3=$(after_ids 3)
-# Round 1's step changes (size_std 0.02 -> 0.04), and so round 2's half step, round 3's step
-# from it, and their run ids.
+old2=$(points_of 2)
+old3=$(points_of 3)
+# Round 1's step changes (size_std 0.02 -> 0.04), and so round 2's half step and round 3's step
+# from it: their points, not their ids.
 made_up_inputs 0.04
+sleep 1
 touch "$T/resumed"
 out=$(run_loop "$T/method.yaml"); rc=$?
 echo "$out" > "$WORK/loop_stale_round.log"  # Snakemake's account of the resume, kept
-new2=$(after_ids 2)
-new3=$(after_ids 3)
-# An old run of round 2 or 3 that the remade round has not: prepared again is the bug.
-stale=$(comm -23 <(printf "%s\n" "$old2" "$old3" | sort) <(printf "%s\n" "$new2" "$new3" | sort) | while read -r id; do
-  [ "$T/results/tiny/logs/prepare/after/$id.log" -nt "$T/resumed" ] && echo "$id"; done)
+new2=$(points_of 2)
+new3=$(points_of 3)
+# Every run of rounds 1 to 3 prepared again after the resume, at its round's new point.
+not_again=$(for k in 1 2 3; do tail -n +2 "$LOOP/round$k/design.csv" | cut -d, -f1; done | while read -r id; do
+  [ "$T/results/tiny/logs/prepare/after/$id.log" -nt "$T/resumed" ] || echo "$id"; done)
 theta2=$(/usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["added"]["theta"])' \
   "$LOOP/round2/recalibration.json" 2>&1)
 if [ $rc -eq 0 ] && [ -s "$LOOP/summary.json" ] && [ "$LOOP/summary.json" -nt "$T/resumed" ] \
   && [ -n "$new2" ] && [ "$old2" != "$new2" ] && [ -n "$new3" ] && [ "$old3" != "$new3" ] \
-  && [ -z "$stale" ] && [ "$theta2" = 0.02 ]; then
-  pass "loop stale round: a resume that remakes round 1 remakes rounds 2 and 3 and prepares none of their old runs"
+  && [ "$(printf '%s\n' "$old2" "$old3" | cut -d' ' -f1)" = "$(printf '%s\n' "$new2" "$new3" | cut -d' ' -f1)" ] \
+  && [ -z "$not_again" ] && [ "$theta2" = 0.02 ] \
+  && [ "$(points_of 2 prepared)" = "$new2" ] && [ "$(points_of 3 prepared)" = "$new3" ]; then
+  pass "loop stale round: a resume that remakes round 1 moves rounds 2 and 3 and prepares their runs, same ids, at the new points"
 else
-  fail "loop stale round: a resume that remakes round 1 remakes rounds 2 and 3 and prepares none of their old runs" \
-    "rc=$rc, round 2 theta $theta2, old runs prepared again [$stale]: $(grep -m3 -i 'error\|exception' <<<"$out" | tr '\n' ' ')"
+  fail "loop stale round: a resume that remakes round 1 moves rounds 2 and 3 and prepares their runs, same ids, at the new points" \
+    "rc=$rc, round 2 theta $theta2, not prepared again [$not_again], round 2 [$new2] prepared [$(points_of 2 prepared 2>&1)], round 3 [$new3] prepared [$(points_of 3 prepared 2>&1)]: $(grep -m3 -i 'error\|exception' <<<"$out" | tr '\n' ' ')"
+fi
+# Nothing is left to do: no run is planned again from a round's old table.
+plan=$(run_loop "$T/method.yaml" -n)
+if grep -q "Nothing to be done" <<<"$plan"; then
+  pass "loop stale round: after the resume, nothing is left to do"
+else
+  fail "loop stale round: after the resume, nothing is left to do" "$(grep -A12 'Job stats' <<<"$plan" | tr '\n' ' ')"
 fi
 # The checkpoint only orders prepare: a run file's manifest lists what made it, not the checkpoint.
-id=$(head -1 <<<"$new2")
+id=$(head -1 <<<"$new2" | cut -d' ' -f1)
 inputs=$(/usr/bin/python3 -c 'import json, sys; print(" ".join(i["path"] for i in json.load(open(sys.argv[1]))["inputs"]))' \
   "$T/results/tiny/after/$id/run.json.manifest.json" 2>&1)
 if grep -q "acrylic_box.json" <<<"$inputs" && ! grep -q "recalibration.json" <<<"$inputs"; then

@@ -1,6 +1,5 @@
 # Shared by every rules file: the validated config, the engine's identity, the design, paths.
 import csv
-import hashlib
 import json
 import math
 import os
@@ -10,13 +9,12 @@ import types
 import yaml
 from jsonschema import Draft7Validator, validators
 from jsonschema.exceptions import best_match
-from snakemake.exceptions import IncompleteCheckpointException, WorkflowError
-from snakemake.io import checkpoint_target
+from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 sys.path.insert(0, os.path.join(workflow.basedir, "scripts"))
 from design_points import design_points, verify_points  # noqa: E402
-from loop_points import read_points  # noqa: E402
+from loop_points import after_run_ids, after_runs, read_points  # noqa: E402
 import refine_points  # noqa: E402
 import provenance  # noqa: E402
 
@@ -200,14 +198,6 @@ ENGINE_DEFAULTS = os.path.join(os.path.dirname(os.path.normpath(config["containe
                                "engine_defaults.json")
 
 
-def sha256_of(path):
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
-
-
 def m(path):
     """The manifest written beside an artefact (declared as an output so Snakemake removes it
     with the artefact when a job fails)."""
@@ -322,56 +312,15 @@ def loop_fits(wildcards):
     return [f"{R}/fit/{c}.json" for c in CONTAINERS]
 
 
-# Round k's recalibrate checkpoint, read only when Snakemake will not remake it for an input
-# changed since. Snakemake 7.21 takes a checkpoint's output on disk as final while the checkpoint
-# is not yet a job of the DAG: a resume that remakes round 1 reads rounds 2 and 3 as they were,
-# and a job built from round 3's old table stays in Snakemake's job cache, which hands it back
-# (old runs and all) once round 3 is remade (docs/workflow.md, "A stale round's runs"). So an
-# output that Snakemake will remake is reported as not yet made, and the rule asking waits for
-# it. It must be one Snakemake will remake: a checkpoint reported incomplete that then does not
-# run leaves the rule asking to run with its input unresolved.
-def round_output(k):
-    output = checkpoints.recalibrate.get(round=str(k)).output
-    sources = recalibrate_inputs(types.SimpleNamespace(round=str(k)))
-    paths = [sources["root"], *sources["discrepancies"], *sources["recalibrations"]]
-    if snakemake_remakes(output, paths):
-        raise IncompleteCheckpointException(checkpoints.recalibrate.rule,
-                                            checkpoint_target(output.recalibration))
-    return output
-
-
-# Snakemake 7.21's own test for an input updated since a job's outputs (dag.py, update_needrun):
-# newer than the oldest output, and not a file under 100000 bytes whose checksum, recorded with
-# every output when the job ran, is its checksum now (a file rewritten with the same bytes
-# re-runs nothing). An input with no checksum recorded re-runs the job; outside a run (no
-# persistence, as in --lint) the test is on time alone.
-SNAKEMAKE_CHECKSUM_LIMIT = 100000
-
-
-def snakemake_remakes(outputs, inputs):
-    outputs = [str(o) for o in outputs if os.path.exists(o)]
-    if not outputs:
-        return False
-    made = min(os.stat(o).st_mtime for o in outputs)
-    persistence = getattr(workflow, "persistence", None)
-    for path in inputs:
-        if not os.path.exists(path) or os.stat(path).st_mtime <= made:
-            continue
-        if persistence is None or os.path.getsize(path) >= SNAKEMAKE_CHECKSUM_LIMIT:
-            return True
-        recorded = {persistence.metadata(o).get("input_checksums", {}).get(path) for o in outputs}
-        if len(recorded) != 1 or None in recorded or recorded.pop() != sha256_of(path):
-            return True
-    return False
+# Every after-run the config allows, by id: <container>-after<k>-<replicate> for rounds 1 to
+# loop.rounds. Which of those rounds moved the model, and so have runs, and the point each run
+# is prepared at, are read from the recalibrate checkpoint's outputs.
+AFTER_RUNS = after_runs(config["variety"], CONTAINERS, config["loop"]["after_replicates"],
+                        config["loop"]["rounds"])
 
 
 def recalibration_file(k):
-    return round_output(k).recalibration
-
-
-def after_design(k):
-    """Runs of round k's recalibrated model; known once its recalibrate checkpoint has run."""
-    return read_points(round_output(k).design)
+    return checkpoints.recalibrate.get(round=str(k)).output.recalibration
 
 
 def after_rounds():
@@ -386,13 +335,39 @@ def after_rounds():
     return rounds
 
 
-def all_after_points():
-    return [p for k in after_rounds() for p in after_design(k)]
+def after_ids(k):
+    """Round k's run ids: fixed by the config, whatever point the round reaches."""
+    return after_run_ids(CONTAINERS, config["loop"]["after_replicates"], int(k))
+
+
+def after_files(name, rounds):
+    return [f"{R}/after/{run_id}/{name}" for k in rounds for run_id in after_ids(k)]
+
+
+def after_run(run_id):
+    """(container, round, replicate, seed) of an after-run id the config allows."""
+    if run_id not in AFTER_RUNS:
+        raise WorkflowError(f"after run {run_id}: not one of the after-runs that loop.rounds "
+                            f"{config['loop']['rounds']} and loop.after_replicates "
+                            f"{config['loop']['after_replicates']} allow "
+                            "(<container>-after<k>-<replicate>)")
+    return AFTER_RUNS[run_id]
 
 
 def after_point(run_id):
-    from loop_points import after_round
-    return [p for p in after_design(after_round(run_id)) if p["run_id"] == run_id]
+    """An after-run's point, from its round's table. Its prepare job has the round's checkpoint
+    as an input (run_checkpoint), so Snakemake builds the job again, and reads this again, each
+    time the round is remade: a moved point is a changed param, and re-runs the run. A round
+    remade to add nothing has no row for it: the point is then None, and the job, which nothing
+    asks for any more, leaves the DAG unprepared (prepare_run.py refuses a run without a point)."""
+    cname, k, rep, seed = after_run(run_id)
+    rows = read_points(checkpoints.recalibrate.get(round=str(k)).output.design)
+    row = next((p for p in rows if p["run_id"] == run_id), None)
+    if row is not None and row["seed"] != seed:
+        raise WorkflowError(f"after run {run_id}: round {k}'s table gives it seed {row['seed']}, "
+                            f"the workflow {seed}: the table was made by another workflow")
+    return row or {"run_id": run_id, "container": cname, "static_friction": None,
+                   "rolling_friction": None, "replicate": rep, "effects": "", "seed": seed}
 
 
 def synthetic_proof_inputs():
@@ -468,37 +443,37 @@ STAGE_POINTS = {"verify": verify_design, "loop": loop_design, "synthetic": synth
 
 
 def point(wildcards):
-    """The design, verification or loop point of a run directory. An after-run is looked up
-    in its own round only: the later rounds depend on it."""
+    """The point of a run directory: a design run's from the config; a refinement run's seed
+    from its id, its point (None here) from its point_source when it is prepared; a
+    verification, loop or after run's from its checkpoint's table."""
     if wildcards.stage == "runs":
         return DESIGN_BY_ID[wildcards.run_id]
     if wildcards.stage == "refine":
         return refine_point(wildcards.run_id)
-    points = (after_point(wildcards.run_id) if wildcards.stage == "after"
-              else STAGE_POINTS[wildcards.stage]())
-    for p in points:
+    if wildcards.stage == "after":
+        return after_point(wildcards.run_id)
+    for p in STAGE_POINTS[wildcards.stage]():
         if p["run_id"] == wildcards.run_id:
             return p
-    # Reached when Snakemake planned the run from a checkpoint's table that was remade since
-    # (docs/workflow.md, "A stale round's runs"): the table is right, the plan is old.
     raise WorkflowError(f"no {wildcards.stage} run {wildcards.run_id} in the table that lays out "
                         f"its stage now; if that table was just remade, the run was planned from "
                         f"the old one: invoke the workflow again")
 
 
-# A run of a stage that a checkpoint lays out (verify, loop, after) is looked up in that
+# A run of a stage that a checkpoint lays out (verify, loop, after) takes its point from that
 # checkpoint's output. When a resume remakes the checkpoint, Snakemake 7.21 may already have
 # planned runs from its old output, and a param that then reads it stops the whole workflow
 # ("Rule parameter depends on checkpoint ..."). So the rules of a run take its container from
-# its id, which every such id starts with, and wait for the checkpoint (ancient: remaking it
-# re-runs no run whose point it leaves as it was); a run the remade checkpoint no longer has is
-# then dropped before it is prepared. And a round's table is not read while it is older than
-# what it is made from (round_output), so the rounds after a remade one are not planned from
-# their old tables (tests/workflow/test_loop_stale_round.sh; docs/workflow.md, "A stale round's
-# runs", for the case this leaves).
+# its id, and prepare has the checkpoint's first output as an input: Snakemake builds the job
+# again once the checkpoint is remade, reading the new point (ancient: remaking it re-runs no
+# run whose point it leaves as it was); a run the remade checkpoint no longer has is then
+# dropped before it is prepared. An after-run's id is fixed by the config and names its
+# container and round (AFTER_RUNS), so a remade round never renames its runs.
 def run_container(wildcards):
     if wildcards.stage in ("runs", "synthetic"):
         return point(wildcards)["container"]
+    if wildcards.stage == "after":
+        return after_run(wildcards.run_id)[0]
     for c in sorted(CONTAINERS, key=len, reverse=True):
         if wildcards.run_id.startswith(f"{c}-"):
             return c
@@ -508,14 +483,13 @@ def run_container(wildcards):
 
 def run_checkpoint(wildcards):
     """The output of the checkpoint that lays out a run, as Snakemake names the checkpoint by it
-    (its first output); none for a design or synthetic run."""
+    (its first output); none for a design, refinement or synthetic run."""
     if wildcards.stage == "verify":
         return ancient(f"{R}/roots.json")
     if wildcards.stage == "loop":
         return ancient(f"{R}/loop/root.json")
     if wildcards.stage == "after":
-        from loop_points import after_round
-        return ancient(f"{R}/loop/round{after_round(wildcards.run_id)}/recalibration.json")
+        return ancient(f"{R}/loop/round{after_run(wildcards.run_id)[1]}/recalibration.json")
     return []
 
 

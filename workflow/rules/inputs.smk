@@ -40,7 +40,7 @@ def all_runs(name):
         refine = [q for k in rounds for q in refine_grid(k) + refine_verification(k)]
         return (run_files("runs", name, DESIGN) + run_files("verify", name, verify_design())
                 + run_files("refine", name, refine)
-                + run_files("loop", name, loop_design()) + run_files("after", name, all_after_points()))
+                + run_files("loop", name, loop_design()) + after_files(name, after_rounds()))
     return inputs
 
 

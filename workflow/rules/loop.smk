@@ -117,7 +117,10 @@ rule discrepancy:
 # Gauss-Newton step from round k - 1's runs, or, when those fitted worse than their anchor's,
 # half of that step from the anchor; the runs that check it follow (stage "after"). loop.rounds
 # is not a param: round k does not depend on how many rounds may follow, and as a param it would
-# remake every round, and their runs, of a results folder whose rounds are raised.
+# remake every round, and their runs, of a results folder whose rounds are raised. A checkpoint
+# for one thing only: whether the round moved the model, and so has runs (common.smk,
+# after_rounds). Its runs' ids are the config's, <container>-after<k>-<replicate>; their point
+# is in its design.csv, read into their prepare's params (common.smk, after_point).
 checkpoint recalibrate:
     input:
         unpack(recalibrate_inputs),
@@ -148,7 +151,7 @@ checkpoint recalibrate:
 rule round_runs:
     input:
         design=f"{LOOP}/round{{round}}/design.csv",
-        measurements=lambda wc: run_files("after", "measurement.json", after_design(wc.round)),
+        measurements=lambda wc: after_files("measurement.json", [wc.round]),
     output:
         table=f"{LOOP}/round{{round}}/runs.csv",
         table_m=m(f"{LOOP}/round{{round}}/runs.csv"),

@@ -7,9 +7,14 @@ scatter between seeds). Run ids: ``<container>-root<g>-<parameter>-<tag>-<replic
 ``point_tag`` of the run's point (design_points.py says why).
 
 Runs after recalibration (stage "after") sit at the point that round ``k`` of recalibration
-reached, with the chosen effect on. They are a fresh check, so their seeds are new:
-``seed_for`` of the container with an "after<k>" suffix. Run ids:
-``<container>-after<k>-<tag>-<replicate>``.
+reached, with the chosen effect on. Their ids, ``<container>-after<k>-<replicate>``, are fixed by
+the config alone (``after_run_ids``), so the workflow knows them when it is parsed; the point is
+not in the id but in the round's table (``loop/round<k>/design.csv``), read into the params of
+the run's prepare job, which Snakemake builds again when the round is remade: a moved point
+re-prepares the run through Snakemake's own params trigger, under the same id.
+They are a fresh check, so their seeds are new and, like the ids, a function of the container,
+the round and the replicate only: ``seed_for`` of the container with an "after<k>" suffix at
+(0, 0).
 
 ``effects`` is the run's ``repose prepare --effect`` list as "name=value" joined by ";".
 """
@@ -49,23 +54,41 @@ def sensitivity_points(variety, root, containers, pairs, steps, candidates, seed
     return points
 
 
+def after_run_id(container, round_, replicate):
+    return f"{container}-after{round_}-{replicate}"
+
+
+def after_seed(variety, container, round_, replicate):
+    return seed_for(variety, f"{container}|after{round_}", 0.0, 0.0, replicate)
+
+
+def after_run_ids(containers, replicates, round_):
+    """Round ``round_``'s run ids, containers outermost, in the order of its design.csv."""
+    return [after_run_id(c, round_, rep) for c in containers for rep in range(1, replicates + 1)]
+
+
 def after_points(variety, point, containers, replicates, round_):
-    """point: {"x1", "x2", "effects"} after round ``round_`` of recalibration."""
+    """point: {"group", "x1", "x2", "effects"} after round ``round_`` of recalibration."""
     points = []
     for container in containers:
         for rep in range(1, replicates + 1):
             points.append({
-                "run_id": f"{container}-after{round_}-"
-                          f"{point_tag(point['x1'], point['x2'], point['effects'])}-{rep}",
+                "run_id": after_run_id(container, round_, rep),
                 "stage": "after",
                 "container": container,
                 "static_friction": point["x1"], "rolling_friction": point["x2"],
-                "replicate": rep, "seed": seed_for(variety, f"{container}|after{round_}",
-                                                   point["x1"], point["x2"], rep),
+                "replicate": rep, "seed": after_seed(variety, container, round_, rep),
                 "root_group": point["group"], "parameter": "", "delta": "",
                 "effects": point["effects"],
             })
     return points
+
+
+def after_runs(variety, containers, replicates, rounds):
+    """{run_id: (container, round, replicate, seed)} of every after-run that ``rounds`` rounds
+    may make: the workflow looks a run up here, by the id it knows at parse time."""
+    return {after_run_id(c, k, rep): (c, k, rep, after_seed(variety, c, k, rep))
+            for k in range(1, rounds + 1) for c in containers for rep in range(1, replicates + 1)}
 
 
 def synthetic_points(variety, case, containers):
@@ -79,18 +102,6 @@ def synthetic_points(variety, case, containers):
              "seed": seed_for(f"{variety}|synthetic|{case['name']}", container, x1, x2, rep),
              "root_group": "", "parameter": "", "delta": "", "effects": effects}
             for container in containers for rep in range(1, case["replicates"] + 1)]
-
-
-def after_round(run_id):
-    """The recalibration round of an "after" run id. Ids without a tag (made before 517869c)
-    are read too: a results folder of that time names them in its round tables until its rounds
-    are remade, and Snakemake looks them up while it plans."""
-    import re
-    m = re.search(r"-after(\d+)-(?:[0-9a-f]{8}-)?\d+$", run_id)
-    if not m:
-        raise ValueError(f"'{run_id}' is not an after-run id "
-                         "(<container>-after<k>-<tag>-<replicate>)")
-    return int(m.group(1))
 
 
 def read_points(path):

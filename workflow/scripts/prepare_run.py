@@ -10,6 +10,9 @@ from refine_points import parse_run_id  # noqa: E402
 job = Job(snakemake)
 p, i = snakemake.params, snakemake.input
 mu_s, mu_r = p.static_friction, p.rolling_friction
+if mu_s is None and snakemake.wildcards.stage == "after":
+    sys.exit(f"prepare: after run {snakemake.wildcards.run_id}: its round's table has no such run "
+             "(the round added nothing)")
 if mu_s is None:
     _, kind, j, _ = parse_run_id(snakemake.wildcards.run_id)
     with open(i.point_source) as f:
