@@ -101,3 +101,15 @@ def test_a_fit_without_a_held_list_counts_for_every_parameter():
     del f["held"]
     assert rc.line_search_se([f], "size_std") == {"static_friction": 0.01,
                                                   "rolling_friction": 0.004, "size_std": 0.02}
+
+
+def test_full_scale_case_a_round_three_takes_the_larger_se_of_rounds_one_and_two():
+    # Round 3 of the full-scale case a, a damped step between rounds 1 and 2, the second of
+    # which held mu_r at its lower bound: mu_r's se is round 1's alone.
+    round1 = {"added": {"static_friction_se": 0.083, "rolling_friction_se": 0.013,
+                        "theta_se": 0.028}, "held": []}
+    round2 = {"added": {"static_friction_se": 0.011, "rolling_friction_se": 0.0,
+                        "theta_se": 0.012},
+              "held": [{"parameter": "rolling_friction", "bound": "lower", "value": 0.01}]}
+    assert rc.line_search_se([round2, round1], "aspect_scale") == {
+        "static_friction": 0.083, "rolling_friction": 0.013, "aspect_scale": 0.028}

@@ -1,21 +1,19 @@
 #!/usr/bin/env bash
-# The loop's recalibration rounds on made-up discrepancies, in seconds (the loop test,
-# test_loop.sh, takes these paths only when its data happen to lead there). Two rounds:
-# round 1's step asks for size_std 0.5, beyond the candidate's limit of 0.3
-# (config/loop_smoke.yaml), and must be clamped to 0.3 with the clamp recorded. Its unbounded
-# step would take mu_s to 0.32; the step held in the box (augmented_in_box, as
-# `repose discrepancy --step-box` writes it) stops at 0.31, and that is the one to take, with
-# the bound recorded. Round 1's runs then fit the measured data worse than the verification
-# did (chi^2 9 against 5), so its step is rejected and round 2 must go half as far from the
-# root: mu_s 0.3 -> 0.305 (round 1: 0.31), mu_r 0.05 -> 0.045 (0.04), size_std 0.15 (0.3). If round 2's runs fit worse too (chi^2 7),
-# the loop must report "repair rejected", add nothing, and give the model before as the model
-# after; if they fit better (chi^2 4), round 2 is the model after, and round 1 is not kept.
-# If instead one of round 1's runs left the box's angle unmeasured (a flat flank), round 1 is
-# not judged (its discrepancy, made by the rule, says so without running the engine), not kept,
-# and round 2 is the same half step. The round's table of runs leaves the cell blank and lists
-# the flank in unmeasured.json.
+# The loop's recalibration rounds through Snakemake, on made-up discrepancies, in seconds: rules
+# recalibrate (rounds 1 and 2), round_discrepancy, round_runs, loop_rounds and loop_errors
+# chained as the workflow chains them, to the loop's summary. How a round steps, is clamped,
+# held, damped or stopped is recalibration.py's, tested on its own in
+# tests/python/test_recalibration.py on these same inputs; here, what the chain of rules makes
+# of it. Round 1's runs fit the measured data worse than the verification did (chi^2 9 against
+# 5), so round 2 must go half as far from the root: mu_s 0.3 -> 0.305 (round 1: 0.31 held in the
+# design box), mu_r 0.045, size_std 0.15 (round 1: clamped to its limit 0.3). If round 2's runs
+# fit worse too (chi^2 7), the loop must report "repair rejected", add nothing, and give the
+# model before as the model after; if they fit better (chi^2 4), round 2 is the model after, and
+# round 1 is not kept. If instead one of round 1's runs left the box's angle unmeasured (a flat
+# flank), round 1 is not judged (its discrepancy, made by rule round_discrepancy, says so without
+# running the engine), not kept, and round 2 is the same half step. Rule round_runs stops on a
+# run made with another seed under its id, and leaves a blank cell for a flank not measured.
 # Raising loop.rounds to 3 then must add round 3 and leave rounds 1 and 2 as they are.
-# Last, a damped round 3 anchored at a kept round 1 must take the larger se of rounds 1 and 2.
 source "$(dirname "$0")/lib.sh"
 scratch_setup
 printf 'results: %s/results\nloop:\n  rounds: 2\n' "$T" > "$T/rounds.yaml"
@@ -88,40 +86,19 @@ def check(ok, name, found):
 
 
 if scenario == "worse":
-    added = r1["added"] or {}
-    check(abs(added.get("theta", 0) - 0.3) < 1e-12
-          and {"parameter": "size_std", "value": 0.5, "bound": 0.3} in r1["clamped"],
-          "loop rounds: a step beyond the candidate's limit is clamped to it and recorded",
-          f"added {r1['added']}, clamped {r1['clamped']}")
-    check(bool(design1) and all(d["effects"] == "size_std=0.3" for d in design1),
-          "loop rounds: round 1's runs are laid out at the clamped strength",
-          [d.get("effects") for d in design1])
-    check(r1.get("step") == "in the design box"
-          and abs(added.get("static_friction", 0) - 0.31) < 1e-12
-          and abs(added.get("static_friction_se", 1) - 0.0) < 1e-12
-          and r1["held"] == [{"parameter": "static_friction", "bound": "upper", "value": 0.31,
-                              "unbounded_change": 0.02}]
-          and all(abs(float(d["static_friction"]) - 0.31) < 1e-12 for d in design1),
-          "loop rounds: the step held in the design box is taken, and the bound recorded",
-          {"step": r1.get("step"), "added": r1["added"], "held": r1.get("held")})
     a2 = r2["added"] or {}
     halfway = (abs(a2.get("static_friction", 0) - 0.305) < 1e-12
                and abs(a2.get("rolling_friction", 0) - 0.045) < 1e-12
                and abs(a2.get("theta", 0) - 0.15) < 1e-12)
     check(halfway and (r2["damped"] or {}).get("from_round") == 0
-          and r2["start"]["x1"] == 0.3 and r2["start"]["theta"] == 0.0
-          and "made the fit worse" in r2["damped"]["why"] and r2["stopped"] is None
-          and bool(design2) and all(d["effects"] == "size_std=0.15" for d in design2)
-          and all(float(d["static_friction"]) == a2["static_friction"] for d in design2),
-          "loop rounds: round 1's runs fit worse, so round 2 goes half as far from the root",
-          {"added": r2["added"], "damped": r2["damped"], "stopped": r2["stopped"]})
-    # Round 2's point is a step of the line search between the root (no fit) and round 1's fit,
-    # which held mu_s at the box's bound (its se 0): mu_s's se is unknown, not 0; the others
-    # are round 1's.
-    check("static_friction_se" in a2 and a2["static_friction_se"] is None
-          and a2.get("rolling_friction_se") == 0.006 and a2.get("theta_se") == 0.12,
-          "loop rounds: the damped round's standard errors are round 1's, and unknown for the "
-          "mu_s it held at a bound", a2)
+          and (r1["added"] or {}).get("theta") == 0.3
+          and [d["run_id"] for d in design1] == [f"{c}-after1-{k}" for c in
+                                                 ("acrylic_box", "aluminium_cylinder")
+                                                 for k in (1, 2, 3)]
+          and bool(design2) and all(d["effects"] == "size_std=0.15" for d in design2),
+          "loop rounds: round 1's runs fit worse, so rule recalibrate's round 2 goes half as far "
+          "from the root",
+          {"added": r2["added"], "damped": r2["damped"], "ids": [d["run_id"] for d in design1]})
     check(s["outcome"] == "repair rejected" and s["added"] is None and s["kept_round"] is None
           and "Repair rejected" in s["verdict"] and "chi2 9, 7 against 5" in s["verdict"],
           "loop rounds: when the damped step fits worse too, the repair is rejected",
@@ -130,10 +107,6 @@ if scenario == "worse":
           "loop rounds: after a rejected repair, the model after is the model before",
           [(r["before_mean"], r["after_mean"]) for r in rows])
 elif scenario == "unmeasured":
-    check({"parameter": "size_std", "bound": "upper", "value": 0.3, "unbounded_change": 0.5}
-          in r1["held"] and r1["clamped"] == [] and abs((r1["added"] or {}).get("theta", 0) - 0.3) < 1e-12,
-          "loop rounds: a strength held in its range by the step in the box is recorded as held, "
-          "not clamped", {"held": r1["held"], "clamped": r1["clamped"], "added": r1["added"]})
     nj = s["rounds"][0].get("not_judged") or {}
     check(s["rounds"][0]["kept"] is False and s["rounds"][0]["chi_square_of_runs"] is None
           and "held_out_rms_normalised_error" not in s["rounds"][0]
@@ -267,27 +240,6 @@ else
   fail "loop rounds: a run's unmeasured flank leaves a blank cell and is listed in unmeasured.json" \
     "rc=$rc: $found $(grep -m2 -i 'error' <<<"$out" | tr '\n' ' ')"
 fi
-# A damped step between two fits (as full-scale case a's round 3, between rounds 1 and 2, the
-# second of which held mu_r at its bound) takes the larger of their standard errors, and for a
-# parameter one of them held, the other's.
-found=$(/usr/bin/python3 - <<'PY' 2>&1
-import sys
-sys.path.insert(0, "workflow/scripts")
-from recalibration_chain import line_search_se
-round1 = {"added": {"static_friction_se": 0.083, "rolling_friction_se": 0.013, "theta_se": 0.028},
-          "held": []}
-round2 = {"added": {"static_friction_se": 0.011, "rolling_friction_se": 0.0, "theta_se": 0.012},
-          "held": [{"parameter": "rolling_friction", "bound": "lower", "value": 0.01}]}
-got = line_search_se([round2, round1], "aspect_scale")
-want = {"static_friction": 0.083, "rolling_friction": 0.013, "aspect_scale": 0.028}
-print("ok" if got == want else got)
-PY
-)
-if [ "$found" = ok ]; then
-  pass "loop rounds: a damped step between two fits takes the larger of their standard errors"
-else
-  fail "loop rounds: a damped step between two fits takes the larger of their standard errors" "$found"
-fi
 # One more round allowed on the same folder: only round 3 is new (the others stay, runs and all).
 printf 'results: %s/results\nloop:\n  rounds: 3\n' "$T" > "$T/rounds.yaml"
 plan=$("$SNAKEMAKE" "$LOOP/summary.json" -n --cores 1 --allowed-rules recalibrate loop_rounds loop_errors \
@@ -299,36 +251,5 @@ if [ "$remade" = "round=3 " ]; then
 else
   fail "loop rounds: raising loop.rounds adds the new round and remakes none before it" \
     "recalibrate would run for: ${remade:-nothing} $(grep -m3 'reason:' <<<"$plan" | tr '\n' ' ')"
-fi
-# A damped step whose anchor is a round, not the root: round 1's runs fit better than the
-# verification (chi^2 4 against 5), so round 2 steps on from round 1 (unbounded: its se 0.01,
-# 0.005, 0.1); round 2's runs fit worse (6 against 4), so round 3 goes half as far from round 1.
-# Its se are the larger of rounds 1's and 2's, round 1's held mu_s counting for nothing:
-# mu_s 0.01 (round 2's), mu_r 0.006 and size_std 0.12 (round 1's).
-write_inputs 6.0
-/usr/bin/python3 - "$LOOP" <<'PY'
-import json, sys
-path = f"{sys.argv[1]}/round2/discrepancy.json"
-d = json.load(open(path))
-d["chi_square"]["at_root"]["value"] = 4.0
-json.dump(d, open(path, "w"))
-PY
-printf 'results: %s/results\nloop:\n  rounds: 3\n' "$T" > "$T/rounds.yaml"
-out=$("$SNAKEMAKE" "$LOOP/round3/recalibration.json" --cores 1 --allowed-rules recalibrate \
-  --configfile config/smoke.yaml config/loop_smoke.yaml "$WORK/test.yaml" "$T/rounds.yaml" 2>&1); rc=$?
-found=$(/usr/bin/python3 - "$LOOP" <<'PY' 2>&1
-import json, sys
-r3 = json.load(open(f"{sys.argv[1]}/round3/recalibration.json"))
-a = r3["added"] or {}
-ok = ((r3["damped"] or {}).get("from_round") == 1 and a.get("static_friction_se") == 0.01
-      and a.get("rolling_friction_se") == 0.006 and a.get("theta_se") == 0.12)
-print("ok" if ok else {"damped": r3["damped"], "added": a})
-PY
-)
-if [ $rc -eq 0 ] && [ "$found" = ok ]; then
-  pass "loop rounds: a damped step anchored at round 1 takes the larger se of rounds 1 and 2"
-else
-  fail "loop rounds: a damped step anchored at round 1 takes the larger se of rounds 1 and 2" \
-    "rc=$rc: $found $(grep -m2 -i 'error' <<<"$out" | tr '\n' ' ')"
 fi
 finish
