@@ -14,7 +14,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "workflow",
                                 "scripts"))
-from experiments import main  # noqa: E402
+from repose_workflow.experiments import main  # noqa: E402
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -1,4 +1,5 @@
-"""The workflow's Python modules are imported from workflow/scripts, as the rules import them."""
+"""The workflow's Python package, repose_workflow, is imported from workflow/scripts, as the rules
+import it."""
 import os
 import sys
 

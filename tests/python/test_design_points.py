@@ -8,7 +8,7 @@ import re
 
 import pytest
 
-import design_points as dp
+from repose_workflow import design_points as dp
 
 DESIGN = {"containers": ["acrylic_box", "aluminium_cylinder"],
           "static_friction": [0.1, 0.3, 0.5], "rolling_friction": [0.01, 0.05],

@@ -10,7 +10,7 @@ import sys
 
 import pytest
 
-import experiments as ex
+from repose_workflow import experiments as ex
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 CLI = os.path.join(REPO, "scripts", "experiments.py")
@@ -337,7 +337,7 @@ def test_without_a_ledger_every_run_folder_present_counts(tree):
 
 
 def test_the_history_page_lists_every_experiment_and_the_last_diff(tree):
-    import experiment_history
+    from repose_workflow import experiment_history
     a, b = two_experiments(tree)
     path = experiment_history.write(tree["results"], "tiny")
     assert path == os.path.join(tree["results"], "experiments", "history.html")
@@ -356,7 +356,7 @@ def test_the_history_page_lists_every_experiment_and_the_last_diff(tree):
 
 
 def test_the_history_page_of_one_experiment_has_nothing_to_compare(tree):
-    import experiment_history
+    from repose_workflow import experiment_history
     make_results(tree["results"])
     invocation(tree, CONFIG, at(0), at(10))
     page = open(experiment_history.write(tree["results"], "tiny"), encoding="utf-8").read()

@@ -6,8 +6,8 @@ import csv
 import hashlib
 import re
 
-import design_points as dp
-import loop_points as lp
+from repose_workflow import design_points as dp
+from repose_workflow import loop_points as lp
 
 CONTAINERS = ["acrylic_box", "aluminium_cylinder"]
 ROOT = {"group": 2, "x1": 0.2, "x2": 0.05}

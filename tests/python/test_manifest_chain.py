@@ -8,8 +8,8 @@ import os
 import h5py
 import numpy as np
 
-import experiments as ex
-import provenance as pv
+from repose_workflow import experiments as ex
+from repose_workflow import provenance as pv
 
 # The manifest of tests/unit/audit/test_audit.cpp's "canonical_json writes the bytes Python's
 # canonical_json writes": both sides must give this digest.

@@ -5,7 +5,7 @@ import math
 
 import pytest
 
-from proof_statistics import binomial_tail, chi_square_upper_tail, clopper_pearson
+from repose_workflow.proof_statistics import binomial_tail, chi_square_upper_tail, clopper_pearson
 
 
 def test_binomial_tail_counts_k_itself():

@@ -10,8 +10,8 @@ import math
 
 import pytest
 
-import loop_points as lp
-from recalibration import recalibrate
+from repose_workflow import loop_points as lp
+from repose_workflow.recalibration import recalibrate
 
 CONTAINERS = ["acrylic_box", "aluminium_cylinder"]
 ROOT = {"group": 2, "x1": 0.3, "x2": 0.05, "testable": True}

@@ -3,7 +3,7 @@ discrepancy.json gives its runs, the anchor each round is judged against and whe
 is kept, the round the loop ends with, and the standard errors of a damped round's point."""
 import math
 
-import recalibration_chain as rc
+from repose_workflow import recalibration_chain as rc
 
 INF = math.inf
 

@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-import refine_points as rp
+from repose_workflow import refine_points as rp
 
 REFINE = {"rounds": 3, "half_width": {"static_friction": 0.1, "rolling_friction": 0.02},
           "levels": 3, "replicates": 2, "static_friction_min": 0.02, "tolerance_u": 2}

@@ -2,7 +2,7 @@
 the quantity, the fitted equations written out, points outside the design marked."""
 import pytest
 
-from html_tables import (display_unit, equation_text, outside_design, p_clause, p_text, qty)
+from repose_workflow.html_tables import (display_unit, equation_text, outside_design, p_clause, p_text, qty)
 
 
 @pytest.mark.parametrize("p, text", [(0.0, "< 0.001"), (1e-12, "< 0.001"), (0.00049, "< 0.001"),

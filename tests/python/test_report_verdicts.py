@@ -11,12 +11,12 @@ import re
 import pytest
 from markupsafe import Markup
 
-from figure_style import MIN_PT, REPORT_WIDTH_PX, legibility_problems, plt
-from html_tables import engine_text, outside_mark, p_text, value_se, worst
-from report_calibration import calibration_findings, calibration_section
-from report_loop import loop_findings, loop_section
-from report_page import render_page, table, verdict_line
-from report_synthetic import synthetic_findings, synthetic_section
+from repose_workflow.figure_style import MIN_PT, REPORT_WIDTH_PX, legibility_problems, plt
+from repose_workflow.html_tables import engine_text, outside_mark, p_text, value_se, worst
+from repose_workflow.report_calibration import calibration_findings, calibration_section
+from repose_workflow.report_loop import loop_findings, loop_section
+from repose_workflow.report_page import render_page, table, verdict_line
+from repose_workflow.report_synthetic import synthetic_findings, synthetic_section
 
 ROOT = os.path.join(os.path.dirname(__file__), "..", "..")
 EVIDENCE = os.path.join(ROOT, "studies", "longdan5-calibration", "evidence", "results", "longdan5")

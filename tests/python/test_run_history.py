@@ -1,5 +1,5 @@
 """run_history: the usual end time the engine's progress line counts against."""
-import run_history
+from repose_workflow import run_history
 
 HEADER = "run_id,container,end_time,stop_reason\n"
 

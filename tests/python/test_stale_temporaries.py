@@ -5,7 +5,7 @@ import os
 import subprocess
 import sys
 
-import provenance as pv
+from repose_workflow import provenance as pv
 
 
 def dead_pid():

@@ -69,7 +69,7 @@ mv "$WORK/roots.json.orig" "$R/roots.json"; rm -f "$R/.result.h5.tmp.999"
 chain=$(/usr/bin/python3 - "$R" <<'PY'
 import json, os, sys
 sys.path.insert(0, "workflow/scripts")
-import provenance as pv
+from repose_workflow import provenance as pv
 n = pinned = 0
 bad = []
 for d, dirs, files in os.walk(sys.argv[1]):
@@ -99,7 +99,7 @@ edit_manifest() {  # manifest, python statement on m; no new digest unless the s
   /usr/bin/python3 - "$1" "$2" <<'PY'
 import json, sys
 sys.path.insert(0, "workflow/scripts")
-import provenance as pv
+from repose_workflow import provenance as pv
 m = json.load(open(sys.argv[1]))
 exec(sys.argv[2])
 pv.write_json(sys.argv[1], m)

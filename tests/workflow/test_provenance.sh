@@ -12,7 +12,7 @@ cat > "$T/job.py" <<'PY'
 import json, os, sys
 sys.path.insert(0, os.path.join(sys.argv[1], "workflow", "scripts"))
 from snakemake.io import InputFiles, Log, OutputFiles, Params, Wildcards
-from provenance import Job, sha256_file
+from repose_workflow.provenance import Job, sha256_file
 
 t, declare_manifest = sys.argv[2], sys.argv[3] == "yes"
 

@@ -66,7 +66,7 @@ prove() {
 # 5 of 10 (0.18709 to 0.81291, the tabulated value): 3 of 3 is 0.025^(1/3) = 0.2924 to 1, 0 of 3
 # its mirror, 2 of 3 from 0.0943 to 0.975^(1/3) = 0.9916. A count beyond its draws is refused.
 cp=$(cd workflow/scripts && /usr/bin/python3 -c "
-from proof_statistics import clopper_pearson as cp
+from repose_workflow.proof_statistics import clopper_pearson as cp
 print(' '.join('%d/%d:%.4f-%.4f' % ((k, n) + cp(k, n)) for k, n in [(0, 3), (2, 3), (3, 3), (5, 10)]))
 try:
     cp(4, 3)

@@ -13,10 +13,10 @@ from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 sys.path.insert(0, os.path.join(workflow.basedir, "scripts"))
-from design_points import design_points, verify_points  # noqa: E402
-from loop_points import after_run_ids, after_runs, read_points  # noqa: E402
-import refine_points  # noqa: E402
-import provenance  # noqa: E402
+from repose_workflow.design_points import design_points, verify_points  # noqa: E402
+from repose_workflow.loop_points import after_run_ids, after_runs, read_points  # noqa: E402
+from repose_workflow import refine_points  # noqa: E402
+from repose_workflow import provenance  # noqa: E402
 
 SCHEMA = os.path.join(workflow.basedir, "schemas", "config.schema.yaml")
 MANIFEST = ".manifest.json"
@@ -381,7 +381,7 @@ def synthetic_proof_inputs():
 
 def synthetic_points(case=None):
     """Runs that make synthetic measured data (rules/synthetic.smk): every case, or one."""
-    from loop_points import synthetic_points as points
+    from repose_workflow.loop_points import synthetic_points as points
     cases = config.get("synthetic", {}).get("cases", [])
     return [p for c in cases if case in (None, c["name"])
             for p in points(config["variety"], c, CONTAINERS)]

@@ -15,8 +15,8 @@ import statistics
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from provenance import Job, atomic_output, write_json  # noqa: E402
-from recalibration_chain import anchors, last_kept, runs_chi_square  # noqa: E402
+from repose_workflow.provenance import Job, atomic_output, write_json  # noqa: E402
+from repose_workflow.recalibration_chain import anchors, last_kept, runs_chi_square  # noqa: E402
 
 job = Job(snakemake)
 p, i = snakemake.params, snakemake.input

@@ -7,7 +7,7 @@ import os
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from provenance import Job, atomic_output  # noqa: E402
+from repose_workflow.provenance import Job, atomic_output  # noqa: E402
 
 KEYS = ["run_id", "container", "static_friction", "rolling_friction", "replicate", "seed"]
 

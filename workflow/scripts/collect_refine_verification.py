@@ -8,8 +8,8 @@ import statistics
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from provenance import Job, atomic_output  # noqa: E402
-from refine_points import parse_run_id  # noqa: E402
+from repose_workflow.provenance import Job, atomic_output  # noqa: E402
+from repose_workflow.refine_points import parse_run_id  # noqa: E402
 
 job = Job(snakemake)
 p = snakemake.params

@@ -10,8 +10,8 @@ import statistics
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from design_points import made_as_designed  # noqa: E402
-from provenance import Job, atomic_output  # noqa: E402
+from repose_workflow.design_points import made_as_designed  # noqa: E402
+from repose_workflow.provenance import Job, atomic_output  # noqa: E402
 
 job = Job(snakemake)
 p = snakemake.params

@@ -9,7 +9,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, snakemake.scriptdir)
-from provenance import Job, atomic_output  # noqa: E402
+from repose_workflow.provenance import Job, atomic_output  # noqa: E402
 
 job = Job(snakemake)
 p, i = snakemake.params, snakemake.input

@@ -2,7 +2,7 @@
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from provenance import Job  # noqa: E402
+from repose_workflow.provenance import Job  # noqa: E402
 
 job = Job(snakemake)
 job.log.run([snakemake.input.engine, "fit", "--table", snakemake.input.table, "--container",

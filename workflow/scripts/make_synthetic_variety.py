@@ -16,7 +16,7 @@ import shutil
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from provenance import Job, atomic_output, remove_stale_temporaries, write_json  # noqa: E402
+from repose_workflow.provenance import Job, atomic_output, remove_stale_temporaries, write_json  # noqa: E402
 
 job = Job(snakemake)
 p = snakemake.params

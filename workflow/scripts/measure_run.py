@@ -3,7 +3,7 @@ probe with --partial (docs/measurement.md)."""
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from provenance import Job  # noqa: E402
+from repose_workflow.provenance import Job  # noqa: E402
 
 job = Job(snakemake)
 job.log.run([snakemake.input.engine, "measure", snakemake.input.result, "--config",

@@ -5,8 +5,8 @@ import statistics
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from figure_style import SMALL, label, plt, save  # noqa: E402
-from provenance import Job  # noqa: E402
+from repose_workflow.figure_style import SMALL, label, plt, save  # noqa: E402
+from repose_workflow.provenance import Job  # noqa: E402
 
 job = Job(snakemake)
 p = snakemake.params

@@ -9,9 +9,9 @@ import sys
 import numpy as np
 
 sys.path.insert(0, snakemake.scriptdir)
-from figure_style import SMALL, label, plt, save  # noqa: E402
-from html_tables import outside_design  # noqa: E402
-from provenance import Job  # noqa: E402
+from repose_workflow.figure_style import SMALL, label, plt, save  # noqa: E402
+from repose_workflow.html_tables import outside_design  # noqa: E402
+from repose_workflow.provenance import Job  # noqa: E402
 
 COLOURS = {"acrylic_box": "tab:blue", "aluminium_cylinder": "tab:orange"}
 

@@ -10,8 +10,8 @@ import numpy as np
 from matplotlib.collections import EllipseCollection
 
 sys.path.insert(0, snakemake.scriptdir)
-from figure_style import label, plt, save  # noqa: E402
-from provenance import Job  # noqa: E402
+from repose_workflow.figure_style import label, plt, save  # noqa: E402
+from repose_workflow.provenance import Job  # noqa: E402
 
 job = Job(snakemake)
 p = snakemake.params

@@ -7,8 +7,8 @@ import math
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from figure_style import MAX_WIDTH_IN, SMALL, plt, save  # noqa: E402
-from provenance import Job  # noqa: E402
+from repose_workflow.figure_style import MAX_WIDTH_IN, SMALL, plt, save  # noqa: E402
+from repose_workflow.provenance import Job  # noqa: E402
 
 job = Job(snakemake)
 with open(snakemake.input.table) as f:

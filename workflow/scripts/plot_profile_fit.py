@@ -4,8 +4,8 @@ import json
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from figure_style import plt, save  # noqa: E402
-from provenance import Job  # noqa: E402
+from repose_workflow.figure_style import plt, save  # noqa: E402
+from repose_workflow.provenance import Job  # noqa: E402
 
 job = Job(snakemake)
 m = json.load(open(snakemake.input.measurement))

@@ -9,8 +9,8 @@ import numpy as np
 from matplotlib import patheffects
 
 sys.path.insert(0, snakemake.scriptdir)
-from figure_style import SMALL, label, plt, save  # noqa: E402
-from provenance import Job  # noqa: E402
+from repose_workflow.figure_style import SMALL, label, plt, save  # noqa: E402
+from repose_workflow.provenance import Job  # noqa: E402
 
 
 def surface(b, x1, x2):

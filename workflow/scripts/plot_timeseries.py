@@ -6,9 +6,9 @@ import sys
 import h5py
 
 sys.path.insert(0, snakemake.scriptdir)
-from figure_style import SMALL, label, plt, save  # noqa: E402
-from html_tables import display_unit  # noqa: E402
-from provenance import Job  # noqa: E402
+from repose_workflow.figure_style import SMALL, label, plt, save  # noqa: E402
+from repose_workflow.html_tables import display_unit  # noqa: E402
+from repose_workflow.provenance import Job  # noqa: E402
 
 job = Job(snakemake)
 q, factor_name, p = snakemake.wildcards.quantity, snakemake.wildcards.factor, snakemake.params

@@ -4,9 +4,9 @@ import csv
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from figure_style import SMALL, label, plt, save  # noqa: E402
-from html_tables import outside_design  # noqa: E402
-from provenance import Job  # noqa: E402
+from repose_workflow.figure_style import SMALL, label, plt, save  # noqa: E402
+from repose_workflow.html_tables import outside_design  # noqa: E402
+from repose_workflow.provenance import Job  # noqa: E402
 
 job = Job(snakemake)
 c, resp = snakemake.wildcards.container_name, snakemake.params.response

@@ -4,8 +4,8 @@ import json
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from provenance import Job  # noqa: E402
-from refine_points import parse_run_id  # noqa: E402
+from repose_workflow.provenance import Job  # noqa: E402
+from repose_workflow.refine_points import parse_run_id  # noqa: E402
 
 job = Job(snakemake)
 p, i = snakemake.params, snakemake.input

@@ -22,13 +22,13 @@ import yaml
 from markupsafe import Markup
 
 sys.path.insert(0, snakemake.scriptdir)
-from html_tables import (OUTSIDE_MARK, TERM_NAMES, equation_text, fmt, outside_design,  # noqa: E402
+from repose_workflow.html_tables import (OUTSIDE_MARK, TERM_NAMES, equation_text, fmt, outside_design,  # noqa: E402
                          p_clause, p_text)
-from provenance import Job, atomic_output, engine_identity, utc_now  # noqa: E402
-from report_calibration import calibration_findings, calibration_section  # noqa: E402
-from report_loop import loop_findings, loop_section  # noqa: E402
-from report_page import render_page, table, verdict_line  # noqa: E402
-from report_synthetic import synthetic_findings, synthetic_section  # noqa: E402
+from repose_workflow.provenance import Job, atomic_output, engine_identity, utc_now  # noqa: E402
+from repose_workflow.report_calibration import calibration_findings, calibration_section  # noqa: E402
+from repose_workflow.report_loop import loop_findings, loop_section  # noqa: E402
+from repose_workflow.report_page import render_page, table, verdict_line  # noqa: E402
+from repose_workflow.report_synthetic import synthetic_findings, synthetic_section  # noqa: E402
 
 job = Job(snakemake)
 i, p = snakemake.input, snakemake.params

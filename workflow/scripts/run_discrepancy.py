@@ -23,8 +23,8 @@ import json
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from effect_strengths import range_option, strength_ranges, switches  # noqa: E402
-from provenance import Job, atomic_output, write_json  # noqa: E402
+from repose_workflow.effect_strengths import range_option, strength_ranges, switches  # noqa: E402
+from repose_workflow.provenance import Job, atomic_output, write_json  # noqa: E402
 
 
 def measured_left_out(measured_path, unmeasured_path):

@@ -5,8 +5,8 @@ import re
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from provenance import Job  # noqa: E402
-import run_history  # noqa: E402
+from repose_workflow.provenance import Job  # noqa: E402
+from repose_workflow import run_history  # noqa: E402
 
 job = Job(snakemake)
 out_dir = os.path.dirname(snakemake.output.result)

@@ -4,7 +4,7 @@ import json
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from provenance import Job  # noqa: E402
+from repose_workflow.provenance import Job  # noqa: E402
 
 job = Job(snakemake)
 p = snakemake.params

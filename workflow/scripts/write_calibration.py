@@ -17,7 +17,7 @@ import math
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from provenance import Job, atomic_output, write_json  # noqa: E402
+from repose_workflow.provenance import Job, atomic_output, write_json  # noqa: E402
 
 job = Job(snakemake)
 i, p = snakemake.input, snakemake.params

@@ -3,8 +3,8 @@ import csv
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from design_points import FIELDS, design_points  # noqa: E402
-from provenance import Job, atomic_output  # noqa: E402
+from repose_workflow.design_points import FIELDS, design_points  # noqa: E402
+from repose_workflow.provenance import Job, atomic_output  # noqa: E402
 
 job = Job(snakemake)
 points = design_points(snakemake.params.variety, snakemake.params.design)

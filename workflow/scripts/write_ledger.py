@@ -6,8 +6,8 @@ import sys
 import h5py
 
 sys.path.insert(0, snakemake.scriptdir)
-from provenance import Job, atomic_output, sha256_file  # noqa: E402
-from refine_points import verification_points  # noqa: E402
+from repose_workflow.provenance import Job, atomic_output, sha256_file  # noqa: E402
+from repose_workflow.refine_points import verification_points  # noqa: E402
 
 OBSERVABLES = ["angle", "averaged_angle", "cone_angle", "heap_height", "heap_base_radius", "discharged_fraction",
                "fill_height", "bulk_density"]

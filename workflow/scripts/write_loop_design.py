@@ -18,10 +18,10 @@ import json
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from design_points import verify_points  # noqa: E402
-from loop_points import LOOP_FIELDS, sensitivity_points  # noqa: E402
-from provenance import Job, atomic_output, write_json  # noqa: E402
-from refine_points import verification_points  # noqa: E402
+from repose_workflow.design_points import verify_points  # noqa: E402
+from repose_workflow.loop_points import LOOP_FIELDS, sensitivity_points  # noqa: E402
+from repose_workflow.provenance import Job, atomic_output, write_json  # noqa: E402
+from repose_workflow.refine_points import verification_points  # noqa: E402
 
 job = Job(snakemake)
 p, i = snakemake.params, snakemake.input

@@ -6,7 +6,7 @@ not: Snakemake 7 does not compare the params of a job whose input waits on a che
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from provenance import Job, write_json  # noqa: E402
+from repose_workflow.provenance import Job, write_json  # noqa: E402
 
 job = Job(snakemake)
 write_json(snakemake.output.rounds, {"rounds": snakemake.params.rounds})

@@ -7,10 +7,10 @@ import json
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from effect_strengths import strength_ranges, switches  # noqa: E402
-from loop_points import LOOP_FIELDS  # noqa: E402
-from provenance import Job, atomic_output, write_json  # noqa: E402
-from recalibration import recalibrate  # noqa: E402
+from repose_workflow.effect_strengths import strength_ranges, switches  # noqa: E402
+from repose_workflow.loop_points import LOOP_FIELDS  # noqa: E402
+from repose_workflow.provenance import Job, atomic_output, write_json  # noqa: E402
+from repose_workflow.recalibration import recalibrate  # noqa: E402
 
 
 def load(path):

@@ -6,8 +6,8 @@ import json
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from provenance import Job, atomic_output, write_json  # noqa: E402
-from refine_points import (REFINE_FIELDS, grid_points, next_plan, paper_start,  # noqa: E402
+from repose_workflow.provenance import Job, atomic_output, write_json  # noqa: E402
+from repose_workflow.refine_points import (REFINE_FIELDS, grid_points, next_plan, paper_start,  # noqa: E402
                            verification_state)
 
 job = Job(snakemake)

@@ -8,9 +8,9 @@ import json
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from design_points import made_as_designed  # noqa: E402
-from loop_points import read_points  # noqa: E402
-from provenance import Job, atomic_output, write_json  # noqa: E402
+from repose_workflow.design_points import made_as_designed  # noqa: E402
+from repose_workflow.loop_points import read_points  # noqa: E402
+from repose_workflow.provenance import Job, atomic_output, write_json  # noqa: E402
 
 job = Job(snakemake)
 rows, unmeasured = [], []

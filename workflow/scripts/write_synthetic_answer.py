@@ -4,7 +4,7 @@ rule reads it; only tests/workflow/test_loop.sh does, to judge the loop."""
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from provenance import Job, write_json  # noqa: E402
+from repose_workflow.provenance import Job, write_json  # noqa: E402
 
 job = Job(snakemake)
 p = snakemake.params

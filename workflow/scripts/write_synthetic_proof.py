@@ -24,11 +24,11 @@ import json
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from figure_style import MAX_WIDTH_IN, SMALL, plt, save  # noqa: E402
-from html_tables import engine_text  # noqa: E402
-from proof_statistics import binomial_tail, chi_square_upper_tail, clopper_pearson  # noqa: E402
-from provenance import Job, atomic_output, write_json  # noqa: E402
-from report_synthetic import synthetic_section  # noqa: E402
+from repose_workflow.figure_style import MAX_WIDTH_IN, SMALL, plt, save  # noqa: E402
+from repose_workflow.html_tables import engine_text  # noqa: E402
+from repose_workflow.proof_statistics import binomial_tail, chi_square_upper_tail, clopper_pearson  # noqa: E402
+from repose_workflow.provenance import Job, atomic_output, write_json  # noqa: E402
+from repose_workflow.report_synthetic import synthetic_section  # noqa: E402
 
 job = Job(snakemake)
 ratio_max = float(snakemake.params.ratio_max)

@@ -4,8 +4,8 @@ import json
 import sys
 
 sys.path.insert(0, snakemake.scriptdir)
-from design_points import FIELDS, verify_points  # noqa: E402
-from provenance import Job, atomic_output  # noqa: E402
+from repose_workflow.design_points import FIELDS, verify_points  # noqa: E402
+from repose_workflow.provenance import Job, atomic_output  # noqa: E402
 
 job = Job(snakemake)
 p = snakemake.params

@@ -18,7 +18,7 @@ the round and the replicate only: ``seed_for`` of the container with an "after<k
 
 ``effects`` is the run's ``repose prepare --effect`` list as "name=value" joined by ";".
 """
-from design_points import point_tag, seed_for
+from .design_points import point_tag, seed_for
 
 LOOP_FIELDS = ["run_id", "stage", "container", "static_friction", "rolling_friction",
                "replicate", "seed", "root_group", "parameter", "delta", "effects"]

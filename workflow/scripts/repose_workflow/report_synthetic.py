@@ -6,7 +6,7 @@ import base64
 import html
 import os
 
-from html_tables import fmt, p_clause, p_text, table, worst
+from .html_tables import fmt, p_clause, p_text, table, worst
 
 HOW = ("<code>bash scripts/prove-loop.sh</code> makes one (the full scale: config/"
        "synthetic_paper.yaml, some 550 runs, some 10 h of a 2-core machine); then "

@@ -2,7 +2,7 @@
 the decision, and every observable's error before and after (docs/discrepancy.md)."""
 import html
 
-from html_tables import (display_unit, engine_text, fmt, outside_design, p_clause, p_text,
+from .html_tables import (display_unit, engine_text, fmt, outside_design, p_clause, p_text,
                          qty, table, value_se, verdict_html)
 
 

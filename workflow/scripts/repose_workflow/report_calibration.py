@@ -6,7 +6,7 @@ import html
 import math
 import statistics
 
-from html_tables import (engine_text, fmt, outside_design, outside_mark, p_clause, table,
+from .html_tables import (engine_text, fmt, outside_design, outside_mark, p_clause, table,
                          verdict_html)
 
 FLANKS = ["cyl_x1_deg", "cyl_x2_deg", "cyl_y1_deg", "cyl_y2_deg"]

@@ -32,8 +32,8 @@ to its bound, just inside an exclusive one, and so a strength beyond the candida
 are neither plausible nor affordable (size_std near the engine's 1/3 truncates kernels to a
 sliver of their size, and the smallest kernel sets the time step). Every clamp is recorded.
 """
-from loop_points import after_points
-from recalibration_chain import anchors, line_search_se, runs_chi_square
+from .loop_points import after_points
+from .recalibration_chain import anchors, line_search_se, runs_chi_square
 
 
 def recalibrate(k, root, discrepancies, recalibrations, strength_range, is_switch, variety,

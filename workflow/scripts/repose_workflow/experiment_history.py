@@ -13,7 +13,7 @@ import os
 
 import jinja2
 
-import experiments
+from . import experiments
 
 PAGE = "history.html"
 

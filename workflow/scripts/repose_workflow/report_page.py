@@ -5,7 +5,7 @@ import os
 
 import jinja2
 
-from html_tables import worst
+from .html_tables import worst
 
 
 def environment(folder):

@@ -17,7 +17,7 @@ by its plan (checkpoint refine_plan), which also says whether the round is neede
 """
 import math
 
-from design_points import seed_for
+from .design_points import seed_for
 
 REFINE_FIELDS = ["run_id", "stage", "container", "static_friction", "rolling_friction",
                  "replicate", "seed", "root_group"]

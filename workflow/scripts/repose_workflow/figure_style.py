@@ -10,7 +10,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.text import Text  # noqa: E402
 
-from provenance import atomic_tmp_path  # noqa: E402
+from .provenance import atomic_tmp_path  # noqa: E402
 
 DPI = 110
 # The report shows a figure at its natural size (one PNG pixel a CSS pixel) in a column of
