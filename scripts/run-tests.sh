@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Runs every test: installs missing Debian packages, builds, runs the Catch2 unit tests and the
 # bad-input corpus (tests/corpus) via CTest,
-# the workflow's Python unit tests (pytest, tests/python), then the workflow tests (tests/workflow: config rejection, the smoke pipeline end to end,
-# engine-rebuild tracking, the report in headless Chromium, the audit, rule synthetic_proof on
-# made-up summaries, the loop's rounds on made-up discrepancies, its discrepancy rules on a
-# power-study draw's real inputs, the report's caution at the
-# design box's edge). The loop test on synthetic data,
+# the workflow's Python package's unit tests (pytest, tests/python), then the workflow tests
+# (tests/workflow: snakemake --lint on a fresh clone, config rejection, the smoke pipeline end to
+# end, engine-rebuild tracking, the report in headless Chromium, the audit, rule synthetic_proof
+# on made-up summaries, the loop's rounds on made-up discrepancies and resumed over real runs,
+# its discrepancy rules on a power-study draw's real inputs). The loop test on synthetic data,
 # tests/workflow/test_loop.sh, is run on its own (docs/discrepancy.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -194,3 +194,17 @@ def test_a_loop_table_reads_back_with_numbers_as_numbers(tmp_path):
         assert type(q["seed"]) is int and q["seed"] == p["seed"]
         if q["stage"] == "loop":
             assert tag(q["static_friction"], q["rolling_friction"], q["effects"]) in q["run_id"]
+
+
+def test_a_loop_tables_row_is_found_by_its_run_id(tmp_path):
+    points = lp.after_points("v", AFTER, CONTAINERS, 2, 1)
+    path = tmp_path / "design.csv"
+    with open(path, "w") as f:
+        w = csv.DictWriter(f, fieldnames=lp.LOOP_FIELDS, lineterminator="\n")
+        w.writeheader()
+        w.writerows(points)
+    row = lp.design_row(str(path), "aluminium_cylinder-after1-2")
+    assert (row["container"], row["replicate"], row["seed"], row["effects"]) == (
+        "aluminium_cylinder", 2, points[-1]["seed"], "size_std=0.12")
+    assert row["static_friction"] == 0.25
+    assert lp.design_row(str(path), "aluminium_cylinder-after2-2") is None

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # A results folder resumed under a changed method, where round 1 of the loop is remade and so
 # moves rounds 2 and 3. An after-run's id is fixed by the config (<container>-after<k>-<replicate>)
-# and its point is read from its round's table, into its prepare job's params: the resume must
-# remake rounds 2 and 3 and prepare each of their runs at its round's new point, under the same
-# id, with Snakemake's own checkpoint handling alone (no job built from a round's old table may
-# prepare a run at the old point). Three rounds, because a round's runs are planned from the
-# table of the round before it, and round 3's from a table remade twice.
+# and its point is read from its round's design.csv, an input of its prepare job: the resume must
+# remake rounds 2 and 3 and prepare each of their runs from its round's new table, under the same
+# id, by Snakemake's own re-run test alone, and leave nothing to do. Three rounds, because a
+# round's runs are planned from the table of the round before it, and round 3's from a table
+# remade twice.
 # Made-up discrepancies (as in test_loop_rounds.sh, which runs no simulation) and real runs of
 # the smoke scale: three rounds of 2 runs a container, then again after round 1's step changes
 # and every run's prepare settings with it (stop.max_time).
@@ -54,17 +54,24 @@ run_loop() {  # extra config files appended
     --allowed-rules check_variety prepare simulate measure recalibrate round_runs loop_rounds loop_errors \
     --configfile config/smoke.yaml config/loop_smoke.yaml "$WORK/test.yaml" "$T/loop.yaml" "$@" 2>&1
 }
-points_of() {  # round $1's runs: id, mu_s, mu_r, effects, from its design.csv, or with
-  # "prepared" as its runs' prepare jobs were given them (their run.json manifests' params)
-/usr/bin/python3 - "$LOOP/round$1/design.csv" "$T/results/tiny/after" "${2:-}" <<'PY'
-import csv, json, sys
-table, after, prepared = sys.argv[1], sys.argv[2], sys.argv[3] == "prepared"
-for r in csv.DictReader(open(table)):
-    if prepared:
-        p = json.load(open(f"{after}/{r['run_id']}/run.json.manifest.json"))["params"]
-        r = {"run_id": r["run_id"], "static_friction": repr(p["static_friction"]),
-             "rolling_friction": repr(p["rolling_friction"]), "effects": ";".join(p["effects"])}
+points_of() {  # round $1's runs: id, mu_s, mu_r, effects, from its design.csv
+/usr/bin/python3 - "$LOOP/round$1/design.csv" <<'PY'
+import csv, sys
+for r in csv.DictReader(open(sys.argv[1])):
     print(r["run_id"], r["static_friction"], r["rolling_friction"], r["effects"])
+PY
+}
+not_from_table() {  # round $1's runs whose run file was not prepared from its design.csv as it
+  # is now (by the sha256 their manifest records for it)
+/usr/bin/python3 - "$LOOP/round$1/design.csv" "$T/results/tiny/after" <<'PY'
+import csv, hashlib, json, sys
+table, after = sys.argv[1:]
+now = hashlib.sha256(open(table, "rb").read()).hexdigest()
+for r in csv.DictReader(open(table)):
+    m = json.load(open(f"{after}/{r['run_id']}/run.json.manifest.json"))
+    read = [i["sha256"] for i in m["inputs"] if i["path"].endswith(table[-len("round1/design.csv"):])]
+    if read != [now]:
+        print(r["run_id"], read)
 PY
 }
 made_up_inputs 0.02
@@ -93,11 +100,11 @@ if [ $rc -eq 0 ] && [ -s "$LOOP/summary.json" ] && [ "$LOOP/summary.json" -nt "$
   && [ -n "$new2" ] && [ "$old2" != "$new2" ] && [ -n "$new3" ] && [ "$old3" != "$new3" ] \
   && [ "$(printf '%s\n' "$old2" "$old3" | cut -d' ' -f1)" = "$(printf '%s\n' "$new2" "$new3" | cut -d' ' -f1)" ] \
   && [ -z "$not_again" ] && [ "$theta2" = 0.02 ] \
-  && [ "$(points_of 2 prepared)" = "$new2" ] && [ "$(points_of 3 prepared)" = "$new3" ]; then
+  && [ -z "$(not_from_table 1)$(not_from_table 2)$(not_from_table 3)" ]; then
   pass "loop stale round: a resume that remakes round 1 moves rounds 2 and 3 and prepares their runs, same ids, at the new points"
 else
   fail "loop stale round: a resume that remakes round 1 moves rounds 2 and 3 and prepares their runs, same ids, at the new points" \
-    "rc=$rc, round 2 theta $theta2, not prepared again [$not_again], round 2 [$new2] prepared [$(points_of 2 prepared 2>&1)], round 3 [$new3] prepared [$(points_of 3 prepared 2>&1)]: $(grep -m3 -i 'error\|exception' <<<"$out" | tr '\n' ' ')"
+    "rc=$rc, round 2 theta $theta2, not prepared again [$not_again], round 2 [$new2] prepared from another table [$(not_from_table 1 2>&1) $(not_from_table 2 2>&1) $(not_from_table 3 2>&1)]: $(grep -m3 -i 'error\|exception' <<<"$out" | tr '\n' ' ')"
 fi
 # Nothing is left to do: no run is planned again from a round's old table.
 plan=$(run_loop "$T/method.yaml" -n)
@@ -106,13 +113,14 @@ if grep -q "Nothing to be done" <<<"$plan"; then
 else
   fail "loop stale round: after the resume, nothing is left to do" "$(grep -A12 'Job stats' <<<"$plan" | tr '\n' ' ')"
 fi
-# The checkpoint only orders prepare: a run file's manifest lists what made it, not the checkpoint.
+# A run file's manifest lists the round's table it read its point from, and no checkpoint.
 id=$(head -1 <<<"$new2" | cut -d' ' -f1)
 inputs=$(/usr/bin/python3 -c 'import json, sys; print(" ".join(i["path"] for i in json.load(open(sys.argv[1]))["inputs"]))' \
   "$T/results/tiny/after/$id/run.json.manifest.json" 2>&1)
-if grep -q "acrylic_box.json" <<<"$inputs" && ! grep -q "recalibration.json" <<<"$inputs"; then
-  pass "loop stale round: a run file's manifest does not list the checkpoint it waited for"
+if grep -q "acrylic_box.json" <<<"$inputs" && grep -q "loop/round2/design.csv" <<<"$inputs" \
+  && ! grep -q "recalibration.json" <<<"$inputs"; then
+  pass "loop stale round: a run file's manifest lists its round's design.csv, and no checkpoint"
 else
-  fail "loop stale round: a run file's manifest does not list the checkpoint it waited for" "$inputs"
+  fail "loop stale round: a run file's manifest lists its round's design.csv, and no checkpoint" "$inputs"
 fi
 finish

@@ -313,8 +313,9 @@ def loop_fits(wildcards):
 
 
 # Every after-run the config allows, by id: <container>-after<k>-<replicate> for rounds 1 to
-# loop.rounds. Which of those rounds moved the model, and so have runs, and the point each run
-# is prepared at, are read from the recalibrate checkpoint's outputs.
+# loop.rounds. Which of those rounds moved the model, and so have runs, is read from the
+# recalibrate checkpoint; the point of a run is read from its round's design.csv, an input of its
+# prepare job, when the job runs (after_point).
 AFTER_RUNS = after_runs(config["variety"], CONTAINERS, config["loop"]["after_replicates"],
                         config["loop"]["rounds"])
 
@@ -355,19 +356,17 @@ def after_run(run_id):
 
 
 def after_point(run_id):
-    """An after-run's point, from its round's table. Its prepare job has the round's checkpoint
-    as an input (run_checkpoint), so Snakemake builds the job again, and reads this again, each
-    time the round is remade: a moved point is a changed param, and re-runs the run. A round
-    remade to add nothing has no row for it: the point is then None, and the job, which nothing
-    asks for any more, leaves the DAG unprepared (prepare_run.py refuses a run without a point)."""
+    """An after-run's container and seed, from its id alone. Its point is not read while the
+    DAG is built: prepare reads it from the round's design.csv (point_source), a plain input, so
+    that a remade round re-prepares its runs by Snakemake's own test (an input remade by a job
+    that runs). Read here, from the checkpoint, it would be read from the round's old table
+    whenever Snakemake plans the run before it knows the round is to be remade, and Snakemake
+    7.21 keeps a job's params as first evaluated for its needrun test and its metadata, so a run
+    could stay at its old point under its id."""
     cname, k, rep, seed = after_run(run_id)
-    rows = read_points(checkpoints.recalibrate.get(round=str(k)).output.design)
-    row = next((p for p in rows if p["run_id"] == run_id), None)
-    if row is not None and row["seed"] != seed:
-        raise WorkflowError(f"after run {run_id}: round {k}'s table gives it seed {row['seed']}, "
-                            f"the workflow {seed}: the table was made by another workflow")
-    return row or {"run_id": run_id, "container": cname, "static_friction": None,
-                   "rolling_friction": None, "replicate": rep, "effects": "", "seed": seed}
+    return {"run_id": run_id, "container": cname, "static_friction": None,
+            "rolling_friction": None, "replicate": rep, "effects": "", "seed": seed,
+            "point_source": f"{R}/loop/round{k}/design.csv"}
 
 
 def synthetic_proof_inputs():
@@ -432,20 +431,23 @@ def refine_point(run_id):
                              else f"{R}/refine/round{k}/solution.json")}
 
 
-def refine_point_source(wildcards):
-    """The file a refine run's point is read from (its round's plan or solution)."""
-    if wildcards.stage != "refine":
-        return []
-    return refine_point(wildcards.run_id)["point_source"]
+def point_source(wildcards):
+    """The file a refine or after run's point is read from when it is prepared: its refinement
+    round's plan or solution, or its recalibration round's design.csv."""
+    if wildcards.stage == "refine":
+        return refine_point(wildcards.run_id)["point_source"]
+    if wildcards.stage == "after":
+        return after_point(wildcards.run_id)["point_source"]
+    return []
 
 
 STAGE_POINTS = {"verify": verify_design, "loop": loop_design, "synthetic": synthetic_points}
 
 
 def point(wildcards):
-    """The point of a run directory: a design run's from the config; a refinement run's seed
-    from its id, its point (None here) from its point_source when it is prepared; a
-    verification, loop or after run's from its checkpoint's table."""
+    """The point of a run directory: a design run's from the config; a refinement or after
+    run's seed from its id, its point (None here) from its point_source when it is prepared; a
+    verification or loop run's from its checkpoint's table."""
     if wildcards.stage == "runs":
         return DESIGN_BY_ID[wildcards.run_id]
     if wildcards.stage == "refine":
@@ -460,15 +462,15 @@ def point(wildcards):
                         f"the old one: invoke the workflow again")
 
 
-# A run of a stage that a checkpoint lays out (verify, loop, after) takes its point from that
-# checkpoint's output. When a resume remakes the checkpoint, Snakemake 7.21 may already have
-# planned runs from its old output, and a param that then reads it stops the whole workflow
-# ("Rule parameter depends on checkpoint ..."). So the rules of a run take its container from
-# its id, and prepare has the checkpoint's first output as an input: Snakemake builds the job
-# again once the checkpoint is remade, reading the new point (ancient: remaking it re-runs no
-# run whose point it leaves as it was); a run the remade checkpoint no longer has is then
-# dropped before it is prepared. An after-run's id is fixed by the config and names its
-# container and round (AFTER_RUNS), so a remade round never renames its runs.
+# A verification or loop run takes its point from the table of the checkpoint that lays it out
+# (solve, loop_design), and its id carries the point (design_points.py). When a resume remakes
+# the checkpoint, Snakemake 7.21 may already have planned runs from its old output, and a param
+# that then reads it stops the whole workflow ("Rule parameter depends on checkpoint ...").
+# So the rules of a run take its container from its id, and prepare waits for the checkpoint
+# (ancient: remaking it re-runs no run whose point it leaves as it was); a run the remade
+# checkpoint no longer has is then dropped before it is prepared. An after-run needs neither:
+# its id is fixed by the config and names its container and round (AFTER_RUNS), and its point
+# is an input file of prepare (point_source).
 def run_container(wildcards):
     if wildcards.stage in ("runs", "synthetic"):
         return point(wildcards)["container"]
@@ -483,13 +485,11 @@ def run_container(wildcards):
 
 def run_checkpoint(wildcards):
     """The output of the checkpoint that lays out a run, as Snakemake names the checkpoint by it
-    (its first output); none for a design, refinement or synthetic run."""
+    (its first output); none for a design, refinement, after or synthetic run."""
     if wildcards.stage == "verify":
         return ancient(f"{R}/roots.json")
     if wildcards.stage == "loop":
         return ancient(f"{R}/loop/root.json")
-    if wildcards.stage == "after":
-        return ancient(f"{R}/loop/round{after_run(wildcards.run_id)[1]}/recalibration.json")
     return []
 
 

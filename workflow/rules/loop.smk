@@ -120,7 +120,7 @@ rule discrepancy:
 # remake every round, and their runs, of a results folder whose rounds are raised. A checkpoint
 # for one thing only: whether the round moved the model, and so has runs (common.smk,
 # after_rounds). Its runs' ids are the config's, <container>-after<k>-<replicate>; their point
-# is in its design.csv, read into their prepare's params (common.smk, after_point).
+# is in its design.csv, which their prepare reads as an input (common.smk, after_point).
 checkpoint recalibrate:
     input:
         unpack(recalibrate_inputs),

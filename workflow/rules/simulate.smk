@@ -16,9 +16,10 @@ rule prepare:
         engine_defaults=ENGINE_DEFAULTS,
         engine=ancient(ENGINE),
         checkpoint=run_checkpoint,
-        # A refinement run's point is read from its round's plan or solution when it is
-        # prepared, so a remade plan or solution re-prepares it.
-        point_source=refine_point_source,
+        # A refinement run's point is read from its round's plan or solution, an after-run's
+        # from its recalibration round's design.csv, when it is prepared: a remade file
+        # re-prepares the run.
+        point_source=point_source,
     output:
         run=f"{R}/{{stage}}/{{run_id}}/run.json",
         run_m=m(f"{R}/{{stage}}/{{run_id}}/run.json"),

@@ -9,9 +9,9 @@ scatter between seeds). Run ids: ``<container>-root<g>-<parameter>-<tag>-<replic
 Runs after recalibration (stage "after") sit at the point that round ``k`` of recalibration
 reached, with the chosen effect on. Their ids, ``<container>-after<k>-<replicate>``, are fixed by
 the config alone (``after_run_ids``), so the workflow knows them when it is parsed; the point is
-not in the id but in the round's table (``loop/round<k>/design.csv``), read into the params of
-the run's prepare job, which Snakemake builds again when the round is remade: a moved point
-re-prepares the run through Snakemake's own params trigger, under the same id.
+not in the id but in the round's table (``loop/round<k>/design.csv``), which the run's prepare
+job reads as an input (``design_row``): a remade round re-prepares its runs by Snakemake's own
+re-run test, under the same ids.
 They are a fresh check, so their seeds are new and, like the ids, a function of the container,
 the round and the replicate only: ``seed_for`` of the container with an "after<k>" suffix at
 (0, 0).
@@ -102,6 +102,11 @@ def synthetic_points(variety, case, containers):
              "seed": seed_for(f"{variety}|synthetic|{case['name']}", container, x1, x2, rep),
              "root_group": "", "parameter": "", "delta": "", "effects": effects}
             for container in containers for rep in range(1, case["replicates"] + 1)]
+
+
+def design_row(path, run_id):
+    """The row of ``run_id`` in a loop table (read_points), or None."""
+    return next((p for p in read_points(path) if p["run_id"] == run_id), None)
 
 
 def read_points(path):
