@@ -8,8 +8,8 @@ PKGS=(
   libcli11-dev  # the command line's parser (engine/app/command_line.cpp)
   snakemake python3-matplotlib python3-h5py python3-numpy python3-jsonschema python3-yaml
   python3-pytest  # unit tests of the workflow's Python (tests/python)
-  python3-scipy  # the synthetic proof's tails (workflow/scripts/proof_statistics.py)
-  python3-jinja2  # the experiments' history page (workflow/scripts/experiment_history.py)
+  python3-scipy  # the synthetic proof's tails (workflow/scripts/repose_workflow/proof_statistics.py)
+  python3-jinja2  # the experiments' history page (workflow/scripts/repose_workflow/experiment_history.py)
   chromium
   python3-paraview xvfb  # test_paraview.sh: pvpython opens a heap (needs an X server)
   liggghts

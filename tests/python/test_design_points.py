@@ -1,4 +1,4 @@
-"""The experimental design's run ids and seeds (workflow/scripts/design_points.py): the seed
+"""The experimental design's run ids and seeds (repose_workflow/design_points.py): the seed
 formula of docs/workflow.md "Run ids and seeds", the design's and the verification's run ids,
 the point tag that keeps one id from naming two points, and the guard that stops on a run
 made with another seed."""

@@ -1,4 +1,4 @@
-"""The experiment registry (workflow/scripts/experiments.py) on small made-up result trees: what
+"""The experiment registry (repose_workflow/experiments.py) on small made-up result trees: what
 an invocation records, the snapshot, list/show/diff, and bad input (unknown id, damaged
 database: exit 2, nothing changed)."""
 import datetime

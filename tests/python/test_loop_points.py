@@ -1,4 +1,4 @@
-"""The closing-the-loop stage's runs (workflow/scripts/loop_points.py): the sensitivity runs at
+"""The closing-the-loop stage's runs (repose_workflow/loop_points.py): the sensitivity runs at
 the root and the verification seeds they are paired with, the runs after a recalibration round
 and their ids and fresh seeds, fixed by the config alone, the synthetic cases' runs,
 and a design table read back with numbers as numbers."""

@@ -1,4 +1,4 @@
-"""The manifests' hash chain as workflow/scripts/provenance.py writes it: the canonical JSON and
+"""The manifests' hash chain as repose_workflow/provenance.py writes it: the canonical JSON and
 digest (the same bytes and digest the engine's audit re-takes, tests/unit/audit), the digest of
 an HDF5 file's numbers without the run's clock, and the roots the experiment registry records."""
 import hashlib

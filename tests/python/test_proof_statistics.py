@@ -1,4 +1,4 @@
-"""The synthetic proof's tails (workflow/scripts/proof_statistics.py) against values worked out
+"""The synthetic proof's tails (repose_workflow/proof_statistics.py) against values worked out
 by hand: a wrong tail (P(X > k) for P(X >= k), the lower chi-square tail, swapped beta
 parameters) moves each of these by far more than the tolerance."""
 import math

@@ -1,4 +1,4 @@
-"""One recalibration round (workflow/scripts/recalibration.py) on made-up discrepancies, as
+"""One recalibration round (repose_workflow/recalibration.py) on made-up discrepancies, as
 rule recalibrate reads them: a step beyond the candidate's limit is clamped to it and
 recorded; a step held in the design box is taken, its bounds recorded; a round whose runs fit
 worse than its anchor's, or were not judged, is tried again at half the distance from the

@@ -1,4 +1,4 @@
-"""Which recalibration rounds are kept (workflow/scripts/recalibration_chain.py): the chi^2 a
+"""Which recalibration rounds are kept (repose_workflow/recalibration_chain.py): the chi^2 a
 discrepancy.json gives its runs, the anchor each round is judged against and whether its step
 is kept, the round the loop ends with, and the standard errors of a damped round's point."""
 import math

@@ -1,4 +1,4 @@
-"""The refinement's decisions (workflow/scripts/refine_points.py): when a round is needed, its
+"""The refinement's decisions (repose_workflow/refine_points.py): when a round is needed, its
 window and grid, and the run ids its rules parse."""
 import math
 

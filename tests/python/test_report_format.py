@@ -1,4 +1,4 @@
-"""The report's number formatting (workflow/scripts/html_tables.py): p-values, units chosen for
+"""The report's number formatting (repose_workflow/html_tables.py): p-values, units chosen for
 the quantity, the fitted equations written out, points outside the design marked."""
 import pytest
 

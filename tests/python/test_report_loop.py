@@ -1,4 +1,4 @@
-"""The report's closing-the-loop section (workflow/scripts/repose_workflow/report_loop.py) on
+"""The report's closing-the-loop section (repose_workflow/report_loop.py) on
 made-up inputs. It warns when "within noise" is weak evidence: a loop worked at the closest
 admissible point of the design box (no root inside it) can see a hidden effect absorbed by
 mu_s, mu_r at the end of their range (power-study draw p5, studies/power-smoke). At p5's mu_s

@@ -1,4 +1,4 @@
-"""Crash recovery (workflow/scripts/provenance.py): a job killed while it wrote leaves a
+"""Crash recovery (repose_workflow/provenance.py): a job killed while it wrote leaves a
 temporary beside its output; the next run of that job removes it when its writer is gone, and
 never one whose writer still runs or one that belongs to another output."""
 import os

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# workflow/scripts/provenance.py's Job on its own, with Snakemake's own InputFiles, Params and
+# workflow/scripts/repose_workflow/provenance.py's Job on its own, with Snakemake's own InputFiles, Params and
 # friends standing in for a script rule's `snakemake` object, in a second and without the engine:
 # a manifest must record every read input with its sha256, must not record an order-only input
 # (ORDER_ONLY_INPUTS: prepare's `checkpoint`, whose remaking re-runs nothing, so the audit must

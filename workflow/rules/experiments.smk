@@ -1,4 +1,4 @@
-# The experiment registry (workflow/scripts/experiments.py, docs/workflow.md "Experiments"): each
+# The experiment registry (workflow/scripts/repose_workflow/experiments.py, docs/workflow.md "Experiments"): each
 # invocation that runs (not a dry run) is recorded in {R}/experiments.sqlite; a successful one
 # also gets a snapshot of its small artefacts in {R}/experiments/<id>/ and prints a summary.
 from repose_workflow import experiments  # noqa: E402  (workflow/scripts is on sys.path: rules/common.smk)
