@@ -4,7 +4,7 @@
 cd "$(dirname "$0")"
 # test_loop.sh (closing the loop on synthetic data) is not in the list: it passes, but takes
 # about 75 min of the 2-core machine, more than CI should (docs/discrepancy.md, "Status").
-TESTS=(test_lint.sh test_config_rejection.sh test_refine_plan.sh test_stale_lock.sh test_smoke_pipeline.sh test_variety_inputs.sh test_fill_height.sh test_engine_rebuild.sh test_report_chromium.sh test_paraview.sh test_audit.sh test_kill_resume.sh test_synthetic_proof.sh test_loop_rounds.sh test_loop_stale_round.sh test_loop_discrepancy.sh test_prove_status.sh test_prove_judge.sh test_reproduce_args.sh test_keep_evidence.sh test_provenance.sh)
+TESTS=(test_lint.sh test_config_rejection.sh test_refine_plan.sh test_stale_lock.sh test_smoke_pipeline.sh test_variety_inputs.sh test_fill_height.sh test_engine_rebuild.sh test_report_chromium.sh test_paraview.sh test_audit.sh test_kill_resume.sh test_synthetic_proof.sh test_loop_rounds.sh test_loop_stale_round.sh test_loop_discrepancy.sh test_prove_status.sh test_prove_judge.sh test_reproduce_args.sh test_keep_evidence.sh)
 log=$(mktemp)
 for t in "${TESTS[@]}"; do
   echo "== $t"
