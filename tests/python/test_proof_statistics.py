@@ -41,3 +41,11 @@ def test_clopper_pearson_refuses_impossible_counts():
     for k, n in ((4, 3), (-1, 3), (0, 0)):
         with pytest.raises(ValueError, match="clopper_pearson"):
             clopper_pearson(k, n)
+
+
+def test_clopper_pearson_matches_the_tabulated_intervals():
+    # 5 of 10: 0.18709 to 0.81291 (the tabulated value); 2 of 3 from 0.0943 to 0.975^(1/3).
+    assert clopper_pearson(5, 10) == pytest.approx((0.18709, 0.81291), abs=5e-6)
+    lo, hi = clopper_pearson(2, 3)
+    assert lo == pytest.approx(0.0943, abs=5e-5) and hi == pytest.approx(0.975 ** (1 / 3),
+                                                                          rel=1e-10)

@@ -62,20 +62,6 @@ prove() {
   "$SNAKEMAKE" synthetic_proof --cores 1 --allowed-rules synthetic_proof \
     --configfile config/smoke.yaml config/synthetic_smoke.yaml "$WORK/test.yaml" "$T/proof.yaml" 2>&1
 }
-# The interval itself, on the counts a power study of three draws per effect can give and on
-# 5 of 10 (0.18709 to 0.81291, the tabulated value): 3 of 3 is 0.025^(1/3) = 0.2924 to 1, 0 of 3
-# its mirror, 2 of 3 from 0.0943 to 0.975^(1/3) = 0.9916. A count beyond its draws is refused.
-cp=$(cd workflow/scripts && /usr/bin/python3 -c "
-from repose_workflow.proof_statistics import clopper_pearson as cp
-print(' '.join('%d/%d:%.4f-%.4f' % ((k, n) + cp(k, n)) for k, n in [(0, 3), (2, 3), (3, 3), (5, 10)]))
-try:
-    cp(4, 3)
-except ValueError as e:
-    print(e)" 2>&1)
-[ "$cp" = "0/3:0.0000-0.7076 2/3:0.0943-0.9916 3/3:0.2924-1.0000 5/10:0.1871-0.8129
-clopper_pearson: need 0 <= k <= n and n >= 1, got k=4, n=3" ] \
-  && pass "Clopper-Pearson intervals: 0, 2, 3 of 3 and 5 of 10 as tabulated; 4 of 3 refused" \
-  || fail "Clopper-Pearson intervals" "$cp"
 write_summaries "$T/results" first
 out=$(prove); rc=$?
 if [ $rc -ne 0 ] || [ ! -s "$SYN/proof.json" ]; then
