@@ -2,8 +2,6 @@
 moves the model, and the runs that check it. The rule's script reads the files and writes the
 outputs; this module decides, so that the decision is tested on its own (tests/python).
 
-Checkpoint recalibrate, round k: move the model and lay out the runs that check it.
-
 Round 1 adds the effect `repose discrepancy` chose at the root, with the calibration
 parameters it refitted alongside: mu_s + d_mu_s, mu_r + d_mu_r, effect theta. Nothing chosen
 (residual within noise, untestable, not identifiable, unexplained): nothing is added, no runs
