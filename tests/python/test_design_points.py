@@ -1,4 +1,4 @@
-"""The experimental design's run ids and seeds (workflow/scripts/design_points.py): the seed
+"""The experimental design's run ids and seeds (repose_workflow/design_points.py): the seed
 formula of docs/workflow.md "Run ids and seeds", the design's and the verification's run ids,
 the point tag that keeps one id from naming two points, and the guard that stops on a run
 made with another seed."""
@@ -8,7 +8,7 @@ import re
 
 import pytest
 
-import design_points as dp
+from repose_workflow import design_points as dp
 
 DESIGN = {"containers": ["acrylic_box", "aluminium_cylinder"],
           "static_friction": [0.1, 0.3, 0.5], "rolling_friction": [0.01, 0.05],

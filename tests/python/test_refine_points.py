@@ -1,10 +1,10 @@
-"""The refinement's decisions (workflow/scripts/refine_points.py): when a round is needed, its
+"""The refinement's decisions (repose_workflow/refine_points.py): when a round is needed, its
 window and grid, and the run ids its rules parse."""
 import math
 
 import pytest
 
-import refine_points as rp
+from repose_workflow import refine_points as rp
 
 REFINE = {"rounds": 3, "half_width": {"static_friction": 0.1, "rolling_friction": 0.02},
           "levels": 3, "replicates": 2, "static_friction_min": 0.02, "tolerance_u": 2}

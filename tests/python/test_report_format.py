@@ -1,8 +1,8 @@
-"""The report's number formatting (workflow/scripts/html_tables.py): p-values, units chosen for
+"""The report's number formatting (repose_workflow/html_tables.py): p-values, units chosen for
 the quantity, the fitted equations written out, points outside the design marked."""
 import pytest
 
-from html_tables import (display_unit, equation_text, outside_design, p_clause, p_text, qty)
+from repose_workflow.html_tables import (display_unit, equation_text, outside_design, p_clause, p_text, qty)
 
 
 @pytest.mark.parametrize("p, text", [(0.0, "< 0.001"), (1e-12, "< 0.001"), (0.00049, "< 0.001"),
