@@ -1,7 +1,8 @@
 // repose experiments list|show ID|diff A B --results DIR: the experiment registry of a results
 // folder (docs/workflow.md, "Experiments"). The registry is the workflow's (SQLite, written by
-// workflow/scripts/experiments.py), so this forwards to scripts/experiments.py of the checkout
-// the engine was built from, under /usr/bin/python3, with the same arguments and exit code.
+// workflow/scripts/repose_workflow/experiments.py), so this forwards to scripts/experiments.py of
+// the checkout the engine was built from, under /usr/bin/python3, with the same arguments and
+// exit code.
 #include <unistd.h>
 
 #include <fmt/core.h>

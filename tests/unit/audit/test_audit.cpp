@@ -23,8 +23,8 @@ void write(const fs::path& p, const std::string& text) {
 }
 
 // Writes artefact `rel` under root with `text` and its manifest naming `inputs` (paths relative
-// to root), hashed as they are now, as workflow/scripts/provenance.py does: with its digest and
-// each input's manifest hash (schema /2), or neither (/1, before the hash chain).
+// to root), hashed as they are now, as workflow/scripts/repose_workflow/provenance.py does: with
+// its digest and each input's manifest hash (schema /2), or neither (/1, before the hash chain).
 void make_artefact(const fs::path& root, const std::string& rel, const std::string& text,
                    const std::vector<std::string>& inputs, bool chained = true) {
   write(root / rel, text);

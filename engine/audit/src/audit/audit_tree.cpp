@@ -50,8 +50,8 @@ constexpr std::string_view kSuffix = ".manifest.json";
 // experiments/ holds the experiment registry's snapshots (docs/workflow.md, "Experiments"):
 // copies of earlier artefacts whose inputs are, by design, the live tree's older versions.
 const std::set<std::string> kSkipDirs = {"logs", "benchmarks", ".snakemake", "experiments"};
-// The experiment registry (workflow/scripts/experiments.py) and SQLite's journal beside it: a
-// record of invocations, not an artefact of any rule.
+// The experiment registry (workflow/scripts/repose_workflow/experiments.py) and SQLite's journal
+// beside it: a record of invocations, not an artefact of any rule.
 const std::set<std::string> kSkipFiles = {"experiments.sqlite", "experiments.sqlite-journal",
                                           "experiments.sqlite-wal", "experiments.sqlite-shm"};
 

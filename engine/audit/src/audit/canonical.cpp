@@ -1,7 +1,7 @@
 // The canonical JSON of the manifests' hash chain: the bytes Python's
 // json.dumps(value, sort_keys=True, separators=(",", ":"), ensure_ascii=False) writes
-// (workflow/scripts/provenance.py, canonical_json), so that a digest taken there is re-taken
-// here from the parsed manifest.
+// (workflow/scripts/repose_workflow/provenance.py, canonical_json), so that a digest taken there
+// is re-taken here from the parsed manifest.
 #include <fmt/core.h>
 
 #include <charconv>

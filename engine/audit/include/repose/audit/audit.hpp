@@ -20,8 +20,8 @@ std::string sha256_file(const std::filesystem::path& path);
 std::string sha256_bytes(std::string_view bytes);
 
 // The canonical serialisation the chain's digests are taken over, byte for byte what
-// workflow/scripts/provenance.py's canonical_json writes for the same value: keys sorted by
-// code point, no whitespace, UTF-8 unescaped but for '"', '\\' and control characters, floats
+// workflow/scripts/repose_workflow/provenance.py's canonical_json writes for the same value: keys
+// sorted by code point, no whitespace, UTF-8 unescaped but for '"', '\\' and control characters, floats
 // as Python's repr (shortest round trip; exponent form below 1e-4 and from 1e16).
 std::string canonical_json(const nlohmann::json& value);
 
