@@ -47,6 +47,17 @@ printf 'results: %s/r3d\nloop:\n  step_box: none\n  choice: in_box\n' "$T" > "$T
 rejected "config: loop.choice in_box without the step box, rejected" "$T/choice.yaml" \
   "loop.choice" "step_box: design"
 
+# 3d'. An effect the engine does not have: which exist follows its contact-model registry, so
+#      the engine is asked before any job runs; a registered model's switch is accepted.
+printf 'results: %s/r3k\nloop:\n  candidates:\n    - {effect: size_std, step: 0.05}\n    - {effect: rolling_model_sticky, step: 1}\n' "$T" > "$T/effect.yaml"
+rejected "config: loop.candidates[1].effect unknown to the engine, rejected" "$T/effect.yaml" \
+  "loop.candidates.1.effect" "rolling_model_sticky" "rolling_model_epsd2"
+[ ! -e "$T/r3k" ] && pass "unknown effect: nothing written" || fail "unknown effect" "results written"
+printf 'results: %s/r3l\nloop:\n  candidates:\n    - {effect: rolling_model_epsd2, step: 1}\n' "$T" > "$T/epsd2.yaml"
+out=$("$SNAKEMAKE" -n --cores 1 --configfile "$WORK/test.yaml" "$T/epsd2.yaml" 2>&1); rc=$?
+[ $rc -eq 0 ] && pass "config: a registered model's switch (rolling_model_epsd2) is a candidate" \
+  || fail "rolling_model_epsd2 candidate" "rc=$rc: $(tail -5 <<<"$out")"
+
 # 3e. NaN and inf pass every minimum and maximum of plain JSON Schema; the workflow's validator
 #     refuses them by name (before, NaN reached repose prepare).
 printf 'results: %s/r3e\nanalysis:\n  admissible_static_friction_max: .nan\n' "$T" > "$T/nan.yaml"

@@ -17,6 +17,7 @@ from repose_workflow.design_points import design_points, verify_points  # noqa: 
 from repose_workflow.loop_points import after_run_ids, after_runs, read_points  # noqa: E402
 from repose_workflow import refine_points  # noqa: E402
 from repose_workflow import provenance  # noqa: E402
+from repose_workflow.effect_strengths import engine_effects  # noqa: E402
 
 SCHEMA = os.path.join(workflow.basedir, "schemas", "config.schema.yaml")
 MANIFEST = ".manifest.json"
@@ -160,7 +161,7 @@ def variety_dir():
     return os.path.join(config["varieties_dir"], config["variety"])
 
 
-# The fields of variety.json that name a file of the variety folder (engine/src/variety).
+# The fields of variety.json that name a file of the variety folder (engine/setup/src/variety).
 VARIETY_FILE_FIELDS = ("shapes", "measured")
 
 
@@ -227,8 +228,8 @@ CONTAINERS = config["design"]["containers"]
 # (newer mtime, same bytes) re-runs nothing; a changed engine re-runs the jobs that call it,
 # through Snakemake's params rerun trigger. The analysis jobs track the binary's SHA-256. The jobs
 # that make runs (check_variety, prepare, simulate) track the simulation hash the binary carries
-# (cmake/source_identity.cmake): the sources less the analysis-only and measurement-only ones,
-# and the toolchain; measure tracks the measurement hash (the same with the measurement's code).
+# (engine/CMakeLists.txt): the files of the engine's parts that prepare and simulate run, and the
+# toolchain; measure tracks the measurement hash (the same for the measurement's part).
 # So a change to the fit, the loop's statistics or the slice method re-runs no simulation.
 ENGINE = config["engine"]
 _ENGINE_IDENTITY = {}
@@ -251,8 +252,24 @@ def engine_identity():
         if "unknown" in (ident["simulation_sha256"], ident["measurement_sha256"]):
             config_error(["engine"], f"{ENGINE}: `repose version` names no simulation or "
                          "measurement hash; rebuild the engine from this checkout")
+        check_effect_names(set(engine_effects(ENGINE)))
         _ENGINE_IDENTITY.update(ident)
     return _ENGINE_IDENTITY
+
+
+def check_effect_names(known):
+    """The config's effects must be ones the engine has: which exist follows the engine's
+    contact-model registry, so the schema cannot list them. Checked with the engine's identity,
+    before any job runs."""
+    listed = ", ".join(sorted(known))
+    for i, c in enumerate(config["loop"]["candidates"]):
+        if c["effect"] not in known:
+            config_error(["loop", "candidates", i, "effect"],
+                         f"unknown effect '{c['effect']}' (the engine has: {listed})")
+    for i, c in enumerate(config.get("synthetic", {}).get("cases", [])):
+        if c["effect"] != "none" and c["effect"] not in known:
+            config_error(["synthetic", "cases", i, "effect"],
+                         f"unknown effect '{c['effect']}' (none, or one of: {listed})")
 
 
 # The params rules track the engine by (functions of the wildcards, as Snakemake calls them).

@@ -116,8 +116,9 @@ properties:
           additionalProperties: false
           required: [effect, step]
           properties:
-            effect: {enum: [size_std, wall_static_friction, wall_rolling_friction, cohesion,
-                            rolling_model_epsd, aspect_scale, stiffness_scale]}
+            # A name `repose effects` lists (checked against the engine before any job runs): the
+            # engine's contact-model switches follow its registry, so they are not listed here.
+            effect: {type: string, pattern: "^[a-z][a-z0-9_]*$"}
             step: {type: number, exclusiveMinimum: 0}
             limit: {type: number, exclusiveMinimum: 0,
                     description: "largest |theta| a recalibration moves to (clamped there, and the clamp recorded); without it only the engine's bounds hold"}
@@ -135,8 +136,8 @@ properties:
           required: [name, effect, static_friction, rolling_friction, replicates]
           properties:
             name: {type: string, pattern: "^(?![\\s\\S]*[\\n\\r])[A-Za-z0-9_][A-Za-z0-9_.-]*$"}
-            effect: {enum: [none, size_std, wall_static_friction, wall_rolling_friction, cohesion,
-                            rolling_model_epsd, aspect_scale, stiffness_scale]}
+            effect: {type: string, pattern: "^[a-z][a-z0-9_]*$",
+                     description: "none, or a name `repose effects` lists"}
             theta: {type: number}
             static_friction: {type: number, minimum: 0}
             rolling_friction: {type: number, minimum: 0}

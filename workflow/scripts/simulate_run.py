@@ -11,7 +11,7 @@ from repose_workflow import run_history  # noqa: E402
 job = Job(snakemake)
 out_dir = os.path.dirname(snakemake.output.result)
 # A job killed mid-run (a session's end, Ctrl-C) leaves the engine's temporary .NAME.tmp.PID
-# (engine/src/io/atomic_file.cpp) beside its outputs, which repose audit reports as TEMPORARY.
+# (engine/common/src/io/atomic_file.cpp) beside its outputs, which repose audit reports as TEMPORARY.
 # Snakemake gives this folder's outputs to this job alone, so any such file found now is stale
 # (Job() has removed those of the declared outputs already; this also covers snapshots.xdmf).
 for name in sorted(os.listdir(out_dir)):

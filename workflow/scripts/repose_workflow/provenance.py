@@ -92,7 +92,7 @@ def temporaries_of(path):
     """The temporary files beside ``path`` that a writer of ``path`` leaves if it is killed, as
     (file name, PID or None): atomic_output's ``.NAME.PID.XXXXXXXX.tmp`` (``.NAME.XXXXXXXX.tmp``
     before the PID was in the name), atomic_tmp_path's ``.STEM.PID.tmp.EXT`` and the engine's
-    ``.NAME.tmp.PID`` (engine/src/io/atomic_file.cpp)."""
+    ``.NAME.tmp.PID`` (engine/common/src/io/atomic_file.cpp)."""
     d = os.path.dirname(path) or "."
     base = os.path.basename(path)
     stem, ext = os.path.splitext(base)
@@ -139,7 +139,7 @@ def remove_stale_temporaries(paths, log=None):
 def canonical_json(obj):
     """The canonical serialisation the chain's digests are taken over: keys sorted by code
     point, no whitespace, UTF-8 without escaping non-ASCII, floats as Python's repr (shortest
-    round trip; exponent form below 1e-4 and from 1e16). engine/src/audit/canonical.cpp writes
+    round trip; exponent form below 1e-4 and from 1e16). engine/audit/src/audit/canonical.cpp writes
     the same bytes for the parsed JSON."""
     return json.dumps(obj, sort_keys=True, separators=(",", ":"), ensure_ascii=False).encode()
 
