@@ -1,4 +1,4 @@
-// Materials, interactions, clump templates and walls of a run file.
+// Materials, interactions, clump templates, walls and regions of a run file (run_file_sections.hpp).
 #include <cmath>
 
 #include "repose/io/run_file_sections.hpp"
