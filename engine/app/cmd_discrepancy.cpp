@@ -362,7 +362,7 @@ int run_discrepancy(const std::vector<std::string>& args) {
       throw repose::InputError("command line", "--step-box",
                                "needs the calibration sensitivities (--sensitivity or "
                                "--fit-sensitivity): without them nothing steps");
-    step_box = StepBox{root, parse_box(*text, "--step-box")};
+    step_box = StepBox{root, parse_box(*text, "--step-box"), {}};  // strengths: set below
   }
   // The calibration columns are the surfaces' gradients where the attribution is made.
   auto split = sensitivities(sens_path, fit_steps, surfaces,

@@ -66,14 +66,6 @@ struct Problem {
   }
 };
 
-Eigen::Matrix2d jacobian_at(const QuadraticSurface& f1, const QuadraticSurface& f2,
-                            const Eigen::Vector2d& x) {
-  Eigen::Matrix2d J;
-  J.row(0) = f1.gradient(x[0], x[1]).transpose();
-  J.row(1) = f2.gradient(x[0], x[1]).transpose();
-  return J;
-}
-
 // chi^2 this small is an exact root found by the grid to its resolution, not a misfit.
 constexpr double kExactChiSquare = 1e-8;
 

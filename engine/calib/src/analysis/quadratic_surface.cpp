@@ -144,4 +144,12 @@ QuadraticFit fit_quadratic_surface(const std::vector<Observation>& data) {
   return fit;
 }
 
+Eigen::Matrix2d jacobian_at(const QuadraticSurface& f1, const QuadraticSurface& f2,
+                            const Eigen::Vector2d& x) {
+  Eigen::Matrix2d J;
+  J.row(0) = f1.gradient(x[0], x[1]).transpose();
+  J.row(1) = f2.gradient(x[0], x[1]).transpose();
+  return J;
+}
+
 }  // namespace repose::analysis

@@ -33,14 +33,6 @@ Eigen::Vector2d residual_at(const QuadraticSurface& f1, double y1, const Quadrat
   return {f1.value(x[0], x[1]) - y1, f2.value(x[0], x[1]) - y2};
 }
 
-Eigen::Matrix2d jacobian_at(const QuadraticSurface& f1, const QuadraticSurface& f2,
-                            const Eigen::Vector2d& x) {
-  Eigen::Matrix2d J;
-  J.row(0) = f1.gradient(x[0], x[1]).transpose();
-  J.row(1) = f2.gradient(x[0], x[1]).transpose();
-  return J;
-}
-
 // Candidate x2 for a root x1 of the resultant. d p - a q is linear in x2 and shares the common
 // root, which gives it directly; when that combination vanishes (the two quadratics are
 // proportional at this x1, so both of their roots are common), both roots of p are taken.

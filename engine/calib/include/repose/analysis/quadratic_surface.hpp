@@ -41,6 +41,11 @@ struct QuadraticSurface {
   std::optional<double> prediction_standard_error(double x1, double x2) const;
 };
 
+// The Jacobian of (f1, f2) at x: row k is f_k's gradient. The root solver's Newton steps and the
+// bounded calibration's fit both linearise the two surfaces with it.
+Eigen::Matrix2d jacobian_at(const QuadraticSurface& f1, const QuadraticSurface& f2,
+                            const Eigen::Vector2d& x);
+
 // Lack of fit against pure error. Pure error is the scatter of replicates at identical
 // (x1, x2); lack of fit is what the quadratic leaves unexplained beyond it.
 struct LackOfFitTest {
