@@ -136,6 +136,10 @@ std::optional<int> CommandLine::parse(const std::vector<std::string>& args) {
       return impl_->usage_error(message);
     }
     const bool takes_value = impl_->options.at(dashed.substr(2))->get_expected_max() > 0;
+    if (!takes_value && a.find('=') != std::string::npos)
+      return impl_->usage_error(fmt::format(
+          "{}: field '{}': takes no value (a switch: give '{}' alone)", kCommandLine, dashed,
+          dashed));
     const auto is_option = [&](const std::string& w) {
       const std::string d = w.substr(0, w.find('='));
       return d == "-h" || d == "--help" ||

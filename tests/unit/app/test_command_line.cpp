@@ -65,7 +65,8 @@ TEST_CASE("an unknown command is refused on stderr with the closest one suggeste
   CHECK(help.out.find("usage: repose COMMAND") != std::string::npos);
 }
 
-TEST_CASE("usage errors go to stderr with exit 2; help to stdout with exit 0", "[cli]") {
+// No ";" in a test name: CTest splits the name there and then runs no test at all.
+TEST_CASE("usage errors go to stderr with exit 2, help to stdout with exit 0", "[cli]") {
   cli::Workdir w("cli_usage");
   for (const char* cmd : {"simulate", "bench", "prepare", "measure", "fit", "solve", "discrepancy",
                           "shapes", "audit", "effects", "contact-models", "variety check",
@@ -76,18 +77,19 @@ TEST_CASE("usage errors go to stderr with exit 2; help to stdout with exit 0", "
     CHECK(help.out.find(std::string("usage: repose ") + cmd) != std::string::npos);
     CHECK(help.err.empty());
   }
-  // A required option or positional missing, a value missing, a single option given twice, an
-  // unexpected extra word: each names what is wrong, on stderr, exit 2, nothing on stdout.
+  // No arguments at all, a required option or positional missing, a value missing, a single
+  // option given twice, an unexpected extra word, a value given to a switch: each names what is
+  // wrong (no arguments: the whole help), on stderr, exit 2, nothing on stdout.
   const struct {
     const char* args;
     const char* says;
   } rows[] = {
-      {"simulate", "RUN.json is required"},
+      {"simulate", "usage: repose simulate"},
       {"simulate run.json", "--out is required"},
       {"simulate run.json --out", "--out"},
       {"simulate run.json --out A --out B", "--out"},
       {"simulate run.json other.json --out A", "other.json"},
-      {"measure r.h5 --partial=1 --config c.json", "--partial"},
+      {"measure r.h5 --partial=1 --config c.json", "field '--partial': takes no value"},
       {"prepare --variety V", "is required"},
       {"variety", "a subcommand is needed"},
       {"variety chek DIR", "'chek': unknown subcommand"},
