@@ -59,6 +59,9 @@ if(REPOSE_TESTS)
   add_dependencies(repose_tests repose)
   catch_discover_tests(repose_tests)
   add_test(NAME source_identity COMMAND bash ${PROJECT_SOURCE_DIR}/tests/build/test_source_identity.sh)
+  # A ';' in a test name makes CTest run nothing under that name and call it passed.
+  add_test(NAME test_case_names
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/build/test_case_names.py)
   # Every input family's bad cases (tests/corpus/README.md): exit 2, file and field named,
   # nothing written; python3-h5py writes and mutates its state files, Snakemake checks the
   # workflow config.

@@ -500,7 +500,7 @@ std::string blank_cells(const std::string& table, const std::string& parameter,
 
 TEST_CASE(
     "repose discrepancy: a candidate whose probes left an observable unmeasured is "
-    "reported, not scored; a calibration parameter's is an error",
+    "reported, not scored, and a calibration parameter's is an error",
     "[discrepancy][cli]") {
   cli::Workdir w("unmeasured");
   const auto command = write_known_case(w);

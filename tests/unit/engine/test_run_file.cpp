@@ -169,7 +169,7 @@ TEST_CASE("integers that would wrap, and counts that make no sense, name the fie
   CHECK(error_field(j) == "seed");
 }
 
-TEST_CASE("a number beyond a double names its field; a directory is refused as one",
+TEST_CASE("a number beyond a double names its field, a directory is refused as one",
           "[engine][input]") {
   std::stringstream ss;
   ss << std::ifstream(std::string(REPOSE_TEST_DATA) + "/runs/small_cylinder.json").rdbuf();

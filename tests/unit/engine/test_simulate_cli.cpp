@@ -56,7 +56,7 @@ int run_cli(const std::string& args, std::string* err = nullptr) {
 
 }  // namespace
 
-TEST_CASE("simulate writes a result file; the same seed gives the same heap", "[engine][cli]") {
+TEST_CASE("simulate writes a result file, the same seed gives the same heap", "[engine][cli]") {
   const fs::path dir = support::scratch_path("sim_cli");
   fs::remove_all(dir);
   const auto run = write_run(dir, small_run(0.4));

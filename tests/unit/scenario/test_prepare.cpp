@@ -80,7 +80,7 @@ TEST_CASE("prepare: the cylinder stands on an aluminium floor and is lifted",
   CHECK(spec.seed == 3);
 }
 
-TEST_CASE("prepare --set replaces one field; unknown paths and wrong kinds are exit 2",
+TEST_CASE("prepare --set replaces one field, unknown paths and wrong kinds are exit 2",
           "[scenario][prepare]") {
   const auto d = scratch("set");
   const auto out = d / "run.json";
